@@ -1,0 +1,170 @@
+// nicemesh — nice (non-obtuse, no-small-angle, graded) triangulations of
+// polygonal domains with holes, built on a balanced quadtree.
+//
+// This is the one header users include. Everything else lives in src/.
+//
+//   nicemesh::Domain d = nicemesh::Domain::from_rings({outer, hole1});
+//   nicemesh::Result r = nicemesh::mesh(d, nicemesh::Options{});
+//   nicemesh::CheckReport c = nicemesh::check(d, r.mesh);
+//
+// Errors are reported by exceptions derived from nicemesh::Error (see below);
+// the library never exits the process and never returns a half-built mesh.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nicemesh {
+
+struct Point {
+  double x = 0;
+  double y = 0;
+  friend bool operator==(const Point& a, const Point& b) { return a.x == b.x && a.y == b.y; }
+};
+
+// An input segment between two points of Domain::points, with a boundary
+// marker (Triangle's convention: 0 = none given). Markers are carried to the
+// mesh edges that subdivide the segment.
+struct Segment {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  int marker = 0;
+};
+
+// A planar straight-line graph: points, segments and hole seeds (a point
+// strictly inside each hole). Rings given by from_rings() are stored the
+// same way: ring 0 is the outer boundary, every further ring a hole.
+struct Domain {
+  std::vector<Point> points;
+  std::vector<Segment> segments;
+  std::vector<Point> holes;
+
+  // Rings: first the outer boundary, then the holes, each as a list of
+  // vertices (closing vertex optional, any orientation). Segments get
+  // marker = ring index + 1. Hole seeds are not needed for rings: the
+  // validated domain knows which ring is a hole.
+  static Domain from_rings(const std::vector<std::vector<Point>>& rings);
+
+  // Filled by from_rings(): ring_of_segment[i] is the ring of segment i.
+  // Empty for PSLG input (then rings are recovered from the segments and
+  // classified by the hole seeds).
+  std::vector<std::uint32_t> ring_of_segment;
+};
+
+// Options with their defaults. A zero or negative size bound means "none".
+struct Options {
+  // Upper bound on the area of every triangle (Triangle's -a).
+  double max_area = 0;
+  // Upper bound on the length of every mesh edge.
+  double max_size = 0;
+  // Collect per-stage timings in the report (cheap; on by default).
+  bool timings = true;
+};
+
+// Mesh edges that lie on input segments, with the segment's marker.
+struct BoundaryEdge {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  std::uint32_t segment = 0;  // index into the validated domain's segments
+  int marker = 0;
+};
+
+struct Mesh {
+  std::vector<Point> vertices;
+  // Counter-clockwise vertex triples.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  // Every mesh edge on an input segment, once.
+  std::vector<BoundaryEdge> boundary_edges;
+  // vertices[0 .. num_input_vertices) are the input vertices (after the
+  // validation's clean-up), in the order of the validated domain.
+  std::uint32_t num_input_vertices = 0;
+};
+
+struct StageTime {
+  std::string stage;
+  double seconds = 0;
+};
+
+struct QualityReport {
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  std::size_t steiner_points = 0;
+  double min_angle_deg = 0;  // smallest angle of any triangle
+  double max_angle_deg = 0;  // largest angle of any triangle
+  // Smallest angle at a corner that is not an input vertex (G3's c).
+  double min_steiner_angle_deg = 0;
+  // Histogram of all angles in 5-degree bins: [0,5), [5,10), ..., [175,180].
+  std::array<std::size_t, 36> angle_histogram{};
+  std::vector<StageTime> stage_seconds;
+  std::vector<std::string> warnings;  // e.g. dropped duplicate vertices
+};
+
+struct Result {
+  Mesh mesh;
+  QualityReport report;
+};
+
+// Meshes the domain. Throws InputError for invalid input, UnsupportedError
+// for valid input the engine cannot handle yet, MeshingError if a guarantee
+// cannot be met (never returns a mesh that fails the guarantees).
+Result mesh(const Domain& domain, const Options& options = {});
+
+// Result of the exact checker (guarantees G1 and G2 of the design notes).
+struct CheckReport {
+  bool valid = false;            // G1 holds: conforming, exact cover, no folds
+  bool non_obtuse = false;       // G2 holds: every angle exactly <= 90 degrees
+  std::size_t obtuse_triangles = 0;
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  double min_angle_deg = 0;
+  double max_angle_deg = 0;
+  // Human-readable findings, each naming triangles/vertices/segments by index.
+  std::vector<std::string> problems;
+  bool ok() const { return valid && non_obtuse; }
+};
+
+CheckReport check(const Domain& domain, const Mesh& mesh);
+
+// ---------------------------------------------------------------------------
+// Errors. Every error names what is wrong and where (indices and
+// coordinates); the CLI maps them to exit statuses.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The input is wrong (malformed file, self-intersection, ...). CLI exit 2.
+class InputError : public Error {
+ public:
+  explicit InputError(const std::string& what, std::vector<std::uint32_t> indices = {},
+                      std::vector<Point> points = {})
+      : Error(what), indices_(std::move(indices)), points_(std::move(points)) {}
+  const std::vector<std::uint32_t>& indices() const { return indices_; }
+  const std::vector<Point>& points() const { return points_; }
+
+ private:
+  std::vector<std::uint32_t> indices_;
+  std::vector<Point> points_;
+};
+
+// Valid input that this version cannot mesh yet (e.g. interior constraints).
+// CLI exit 1.
+class UnsupportedError : public Error {
+ public:
+  using Error::Error;
+};
+
+// The engine could not produce a mesh with the guarantees. CLI exit 1.
+class MeshingError : public Error {
+ public:
+  explicit MeshingError(const std::string& what, Point where = {}) : Error(what), where_(where) {}
+  Point where() const { return where_; }
+
+ private:
+  Point where_;
+};
+
+}  // namespace nicemesh

@@ -1,0 +1,43 @@
+// Exact geometric predicates on double coordinates.
+//
+// Every decision that can change topology (which side, inside or out, obtuse
+// or not) goes through these. Each one evaluates in double with a forward
+// error bound first and falls back to exact rational arithmetic (GMP) only
+// when the sign is not certain, so the answer is always the exact sign of the
+// expression on the given doubles.
+#pragma once
+
+#include <nicemesh/nicemesh.hpp>
+
+namespace nicemesh::geometry {
+
+// Sign of the signed area of (a, b, c): +1 counter-clockwise, -1 clockwise,
+// 0 collinear.
+int orient2d(const Point& a, const Point& b, const Point& c);
+
+// Sign of the dot product (a - o) . (b - o). The angle a-o-b is obtuse iff
+// this is -1, a right angle iff 0.
+int dot_sign(const Point& o, const Point& a, const Point& b);
+
+// Sign of (a - b) . (c - d): general form of dot_sign.
+int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// Compare |a - b|^2 with |c - d|^2 exactly: -1, 0, +1.
+int compare_squared_distance(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// True iff p lies on the closed segment [a, b] (exact).
+bool on_segment(const Point& p, const Point& a, const Point& b);
+
+// How two closed segments meet (exact).
+enum class SegmentRelation {
+  disjoint,        // no common point
+  cross,           // proper crossing at one interior point of both
+  touch,           // one common point that is an endpoint of at least one
+  overlap,         // collinear with a common part of positive length
+};
+SegmentRelation segment_relation(const Point& a, const Point& b, const Point& c, const Point& d);
+
+// Angle a-o-b in degrees (floating point, for reports).
+double angle_deg(const Point& o, const Point& a, const Point& b);
+
+}  // namespace nicemesh::geometry
