@@ -18,6 +18,11 @@ include(GNUInstallDirs)
 # Reproducible arithmetic: no contraction of a*b+c into an FMA, which would
 # silently change the sign of a dot product that should be exactly zero.
 set(NICEMESH_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false -Wrestrict/-Wstringop-overflow positives inside
+  # libstdc++'s std::string at -O2 (GCC bug 105651); they are not ours.
+  list(APPEND NICEMESH_WARNINGS -Wno-restrict -Wno-stringop-overflow)
+endif()
 add_compile_options(-ffp-contract=off)
 if(NICEMESH_SANITIZE)
   add_compile_options(-fsanitize=${NICEMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -13,6 +13,41 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 int sign_of(const mpq_class& q) { return sgn(q); }
 
+// Error-free transformations (Dekker, Knuth; exact without FMA contraction,
+// which the build disables). Used to certify that a double expression was
+// evaluated without any rounding, which is the common case for quadtree
+// points (dyadic with few significant bits) and avoids GMP there.
+inline bool exact_diff(double a, double b, double& x) {
+  x = a - b;
+  const double bv = a - x;
+  const double av = x + bv;
+  return (bv - b) + (a - av) == 0 && std::isfinite(x);
+}
+inline void split(double a, double& hi, double& lo) {
+  const double c = 134217729.0 * a;  // 2^27 + 1
+  const double abig = c - a;
+  hi = c - abig;
+  lo = a - hi;
+}
+inline bool exact_product(double a, double b, double& x) {
+  x = a * b;
+  if (!std::isfinite(x) || std::fabs(a) > 1e150 || std::fabs(b) > 1e150) return false;
+  double ahi, alo, bhi, blo;
+  split(a, ahi, alo);
+  split(b, bhi, blo);
+  const double err1 = x - ahi * bhi;
+  const double err2 = err1 - alo * bhi;
+  const double err3 = err2 - ahi * blo;
+  return alo * blo - err3 == 0;
+}
+// Sign of p*q - r*s (or + when plus) if every step is exact; 2 if unknown.
+inline int exact_sign(double p, double q, double r, double s, bool plus) {
+  double l, m;
+  if (!exact_product(p, q, l) || !exact_product(r, s, m)) return 2;
+  if (plus) m = -m;
+  return (l > m) - (l < m);
+}
+
 int sign_of(double v) { return (v > 0) - (v < 0); }
 
 // Exact (a - o) x (b - o).
@@ -37,7 +72,12 @@ int orient2d(const Point& a, const Point& b, const Point& c) {
   // Shewchuk's bound for the simple filter (differences rounded too).
   const double bound = (3.0 * kEps + 16.0 * kEps * kEps) * (std::fabs(l) + std::fabs(r));
   if (det > bound || -det > bound) return sign_of(det);
-  if (!std::isfinite(det)) return orient_exact(a, b, c);
+  double bx, by, cx, cy;
+  if (exact_diff(b.x, a.x, bx) && exact_diff(b.y, a.y, by) && exact_diff(c.x, a.x, cx) &&
+      exact_diff(c.y, a.y, cy)) {
+    const int s = exact_sign(bx, cy, by, cx, false);
+    if (s != 2) return s;
+  }
   return orient_exact(a, b, c);
 }
 
@@ -47,6 +87,12 @@ int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d) {
   const double v = l + r;
   const double bound = (3.0 * kEps + 16.0 * kEps * kEps) * (std::fabs(l) + std::fabs(r));
   if (std::isfinite(v) && (v > bound || -v > bound)) return sign_of(v);
+  double ux, uy, vx, vy;
+  if (exact_diff(a.x, b.x, ux) && exact_diff(a.y, b.y, uy) && exact_diff(c.x, d.x, vx) &&
+      exact_diff(c.y, d.y, vy)) {
+    const int s = exact_sign(ux, vx, uy, vy, true);
+    if (s != 2) return s;
+  }
   return dot4_exact(a, b, c, d);
 }
 

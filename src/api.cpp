@@ -1,0 +1,140 @@
+// nicemesh::mesh(): the pipeline of design notes section 2.
+//
+//   validate -> quadtree (split rules, vertex blocks, size cap, balance)
+//   -> regions (interior cells, staircases, one band per ring)
+//   -> band triangulations -> assembly -> quality report and guarantees.
+#include <nicemesh/nicemesh.hpp>
+
+#include "domain/boundary.hpp"
+#include "domain/valid_domain.hpp"
+#include "geometry/predicates.hpp"
+#include "mesh/assemble.hpp"
+#include "mesh/quality.hpp"
+#include "quadtree/refine.hpp"
+#include "regions/band.hpp"
+#include "regions/classify.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace nicemesh {
+namespace {
+
+// The smallest angle the engine guarantees at every corner (G3's c) for the
+// domains it supports today. Measured by the configuration census.
+constexpr double kMinAngleGuarantee = 25.0;
+
+class StageClock {
+ public:
+  explicit StageClock(QualityReport& r, bool on) : report_(r), on_(on), t0_(std::chrono::steady_clock::now()) {}
+  void lap(const char* stage) {
+    const auto t = std::chrono::steady_clock::now();
+    if (on_) report_.stage_seconds.push_back({stage, std::chrono::duration<double>(t - t0_).count()});
+    t0_ = t;
+  }
+
+ private:
+  QualityReport& report_;
+  bool on_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+std::string fmt_point(const Point& p) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+void require_rectilinear(const detail::ValidDomain& d) {
+  for (std::size_t s = 0; s < d.segments.size(); ++s) {
+    const Point& a = d.points[d.segments[s].a];
+    const Point& b = d.points[d.segments[s].b];
+    if (a.x != b.x && a.y != b.y)
+      throw UnsupportedError("edge " + std::to_string(s) + " from " + fmt_point(a) + " to " + fmt_point(b) +
+                             " is not axis-parallel: this version meshes rectilinear domains only (the general "
+                             "engine is not supported yet)");
+  }
+}
+
+// Largest cell side for the size options: interior triangles have edges up
+// to g*sqrt(2) and areas up to g^2/2; band triangles reach about 3 g.
+double max_cell_for(const Options& o) {
+  double cap = std::numeric_limits<double>::infinity();
+  if (o.max_size > 0) cap = std::min(cap, o.max_size / 3.0);
+  if (o.max_area > 0) cap = std::min(cap, std::sqrt(o.max_area) / 3.0);
+  return cap;
+}
+
+// Size bounds actually met (checked on the mesh; a violation is a bug).
+void check_size(const Mesh& m, const Options& o) {
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const Point& a = m.vertices[m.triangles[t][0]];
+    const Point& b = m.vertices[m.triangles[t][1]];
+    const Point& c = m.vertices[m.triangles[t][2]];
+    const double area = 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    const double e = std::max({std::hypot(b.x - a.x, b.y - a.y), std::hypot(c.x - b.x, c.y - b.y),
+                               std::hypot(a.x - c.x, a.y - c.y)});
+    if ((o.max_area > 0 && area > o.max_area) || (o.max_size > 0 && e > o.max_size))
+      throw MeshingError("internal: triangle " + std::to_string(t) + " at " + fmt_point(a) +
+                             " exceeds the size bound",
+                         a);
+  }
+}
+
+}  // namespace
+
+Result mesh(const Domain& domain, const Options& options) {
+  if (!(options.max_area >= 0) || !(options.max_size >= 0) || std::isinf(options.max_area) ||
+      std::isinf(options.max_size))
+    throw InputError("max_area and max_size must be finite and >= 0");
+  Result result;
+  StageClock clock(result.report, options.timings);
+  const detail::ValidDomain vd = detail::validate(domain);
+  result.report.warnings = vd.warnings;
+  require_rectilinear(vd);
+  clock.lap("validate");
+
+  const detail::Boundary boundary(vd);
+  quadtree::RefineOptions ro;
+  ro.max_cell = max_cell_for(options);
+  quadtree::FeatureTree tree(boundary, ro);
+  tree.refine();
+  clock.lap("quadtree");
+
+  const regions::Classification cls = regions::classify(tree, regions::ClassifyOptions{});
+  clock.lap("regions");
+
+  std::vector<regions::BandResult> bands;
+  bands.reserve(cls.stairs.size());
+  for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
+    bands.push_back(regions::triangulate_band(tree, r, cls.stairs[r]));
+  clock.lap("boundary bands");
+
+  result.mesh = detail::assemble_mesh(vd, tree, cls, bands);
+  clock.lap("assembly");
+
+  detail::compute_quality(result.mesh, result.report);
+  check_size(result.mesh, options);
+  // G3: every angle >= c (input angles here are 90, 180 and 270 degrees, all
+  // above c, so the bound is c at every corner). Never return a mesh that
+  // breaks it.
+  if (result.report.min_angle_deg < kMinAngleGuarantee) {
+    for (const auto& t : result.mesh.triangles)
+      for (int q = 0; q < 3; ++q) {
+        const Point& o = result.mesh.vertices[t[q]];
+        const double a = geometry::angle_deg(o, result.mesh.vertices[t[(q + 1) % 3]],
+                                             result.mesh.vertices[t[(q + 2) % 3]]);
+        if (a < kMinAngleGuarantee)
+          throw MeshingError("could not keep every angle >= " + std::to_string(kMinAngleGuarantee) +
+                                 " degrees: an angle of " + std::to_string(a) + " at " + fmt_point(o),
+                             o);
+      }
+  }
+  clock.lap("quality");
+  return result;
+}
+
+}  // namespace nicemesh

@@ -1,0 +1,234 @@
+#include "quadtree/refine.hpp"
+
+#include "geometry/predicates.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nicemesh::quadtree {
+
+using detail::squared_distance_segment_box;
+using detail::squared_distance_to_segment;
+
+FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& options)
+    : boundary_(boundary), options_(options), tree(boundary.lo, boundary.hi) {
+  edges_.emplace_back(boundary_.edges.size());
+  for (std::uint32_t e = 0; e < boundary_.edges.size(); ++e) edges_[0][e] = e;
+  verts_.emplace_back(boundary_.vertices.size());
+  for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) verts_[0][v] = v;
+  parent_.push_back(-1);
+  status_.push_back(CentreStatus::unknown);
+  tree.on_split = [this](std::uint32_t p, const std::array<std::uint32_t, 4>& kids) { on_split(p, kids); };
+}
+
+Point FeatureTree::grown_lo(const CellKey& k) const {
+  const Point p = tree.lower_left(k);
+  const double r = options_.reach * tree.size(k);
+  return {p.x - r, p.y - r};
+}
+
+Point FeatureTree::grown_hi(const CellKey& k) const {
+  const Point p = tree.lower_left(k);
+  const double g = tree.size(k), r = options_.reach * g;
+  return {p.x + g + r, p.y + g + r};
+}
+
+void FeatureTree::on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids) {
+  const std::size_t need = tree.cells().size();
+  edges_.resize(need);
+  verts_.resize(need);
+  parent_.resize(need, -1);
+  status_.resize(need, CentreStatus::unknown);
+  for (std::uint32_t kid : kids) {
+    parent_[kid] = parent;
+    const CellKey& k = tree.cells()[kid].key;
+    const Point lo = grown_lo(k), hi = grown_hi(k);
+    auto& el = edges_[kid];
+    for (std::uint32_t e : edges_[parent]) {
+      const auto& ed = boundary_.edges[e];
+      if (squared_distance_segment_box(boundary_.vertices[ed.a], boundary_.vertices[ed.b], lo, hi) == 0)
+        el.push_back(e);
+    }
+    auto& vl = verts_[kid];
+    for (std::uint32_t v : verts_[parent]) {
+      const Point& p = boundary_.vertices[v];
+      if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y) vl.push_back(v);
+    }
+  }
+}
+
+bool FeatureTree::wants_split(std::uint32_t c) {
+  const auto& el = edges_[c];
+  const CellKey& k = tree.cells()[c].key;
+  if (verts_[c].size() >= 2) return true;
+  if (el.size() >= 4) return true;
+  if (el.size() == 3) {
+    const bool triangle = boundary_.edges_adjacent(el[0], el[1]) && boundary_.edges_adjacent(el[1], el[2]) &&
+                          boundary_.edges_adjacent(el[0], el[2]);
+    if (!triangle) return true;
+  }
+  if (el.size() == 2 && !boundary_.edges_adjacent(el[0], el[1])) return true;
+  if (tree.size(k) > options_.max_cell) {
+    if (!el.empty()) return true;
+    if (centre_status(c) == CentreStatus::inside) return true;
+  }
+  return false;
+}
+
+CentreStatus FeatureTree::decide(const Point& p, std::uint32_t e) const {
+  const auto& ed = boundary_.edges[e];
+  const Point& a = boundary_.vertices[ed.a];
+  const Point& b = boundary_.vertices[ed.b];
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+  if (t > 1e-9 && t < 1 - 1e-9) {
+    const int o = geometry::orient2d(a, b, p);
+    return o > 0 ? CentreStatus::inside : o < 0 ? CentreStatus::outside : CentreStatus::on_boundary;
+  }
+  // Nearest point is (about) a vertex: decide with the wedge at the vertex.
+  const std::uint32_t v = t <= 0.5 ? ed.a : ed.b;
+  const auto& in = boundary_.edges[boundary_.prev_edge[v]];
+  const auto& out = boundary_.edges[boundary_.next_edge[v]];
+  const Point& u = boundary_.vertices[in.a];
+  const Point& c = boundary_.vertices[v];
+  const Point& w = boundary_.vertices[out.b];
+  if (p == c) return CentreStatus::on_boundary;
+  const int l1 = geometry::orient2d(u, c, p), l2 = geometry::orient2d(c, w, p);
+  const bool convex = geometry::orient2d(u, c, w) >= 0;
+  if (convex) {
+    if (l1 > 0 && l2 > 0) return CentreStatus::inside;
+    if (l1 < 0 || l2 < 0) {
+      // On the far side of one line; outside unless exactly on a segment.
+      if ((l1 == 0 && geometry::on_segment(p, u, c)) || (l2 == 0 && geometry::on_segment(p, c, w)))
+        return CentreStatus::on_boundary;
+      return CentreStatus::outside;
+    }
+    return (geometry::on_segment(p, u, c) || geometry::on_segment(p, c, w)) ? CentreStatus::on_boundary
+                                                                              : CentreStatus::outside;
+  }
+  if (l1 > 0 || l2 > 0) {
+    if ((l1 == 0 && geometry::on_segment(p, u, c)) || (l2 == 0 && geometry::on_segment(p, c, w)))
+      return CentreStatus::on_boundary;
+    return CentreStatus::inside;
+  }
+  if (geometry::on_segment(p, u, c) || geometry::on_segment(p, c, w)) return CentreStatus::on_boundary;
+  return CentreStatus::outside;
+}
+
+CentreStatus FeatureTree::point_status(const Point& p, std::uint32_t cell) {
+  std::int64_t c = cell;
+  while (c >= 0) {
+    const auto& el = edges_[c];
+    const CellKey& k = tree.cells()[c].key;
+    const double g = tree.size(k);
+    // The grown cell contains the disc of radius reach*g around any point of
+    // the cell: an edge that near is in the list.
+    const double radius = parent_[c] < 0 ? std::numeric_limits<double>::infinity() : options_.reach * g;
+    double best = radius * radius;
+    std::int64_t best_e = -1;
+    for (std::uint32_t e : el) {
+      const auto& ed = boundary_.edges[e];
+      const double d = squared_distance_to_segment(p, boundary_.vertices[ed.a], boundary_.vertices[ed.b]);
+      if (d <= best) {
+        best = d;
+        best_e = e;
+      }
+    }
+    if (best_e >= 0) return decide(p, static_cast<std::uint32_t>(best_e));
+    if (parent_[c] < 0) return CentreStatus::outside;  // no boundary at all
+    // No feature within reach: p has the status of any point of the grown
+    // cell, in particular the parent's centre... which is itself decided the
+    // same way. Walk up (the parent's lists are supersets).
+    c = parent_[c];
+  }
+  return CentreStatus::outside;
+}
+
+CentreStatus FeatureTree::centre_status(std::uint32_t cell) {
+  if (status_[cell] != CentreStatus::unknown) return status_[cell];
+  const Point p = tree.centre(tree.cells()[cell].key);
+  status_[cell] = point_status(p, cell);
+  return status_[cell];
+}
+
+double FeatureTree::distance_to_boundary(std::uint32_t c) const {
+  const CellKey& k = tree.cells()[c].key;
+  const Point lo = tree.lower_left(k);
+  const double g = tree.size(k);
+  const Point hi{lo.x + g, lo.y + g};
+  double best = options_.reach * g;
+  best *= best;
+  for (std::uint32_t e : edges_[c]) {
+    const auto& ed = boundary_.edges[e];
+    best = std::min(best,
+                    squared_distance_segment_box(boundary_.vertices[ed.a], boundary_.vertices[ed.b], lo, hi));
+  }
+  return std::sqrt(best);
+}
+
+std::uint32_t FeatureTree::leaf_containing(const Point& p) const {
+  std::uint32_t c = 0;
+  CellKey k{0, 0, 0};
+  while (!tree.is_leaf(c)) {
+    const Point mid = tree.centre(k);
+    const std::uint64_t di = p.x >= mid.x ? 1 : 0, dj = p.y >= mid.y ? 1 : 0;
+    k = CellKey{2 * k.i + di, 2 * k.j + dj, k.level + 1};
+    const std::int64_t f = tree.find(k);
+    if (f < 0) break;
+    c = static_cast<std::uint32_t>(f);
+  }
+  return c;
+}
+
+bool FeatureTree::refine_vertex_blocks() {
+  bool changed = false;
+  const int b = options_.vertex_block;
+  for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) {
+    for (;;) {
+      const std::uint32_t leaf = leaf_containing(boundary_.vertices[v]);
+      const CellKey k = tree.cells()[leaf].key;
+      bool finer = false;
+      for (int dj = -b; dj <= b && !finer; ++dj)
+        for (int di = -b; di <= b && !finer; ++di) {
+          const std::int64_t i = static_cast<std::int64_t>(k.i) + di, j = static_cast<std::int64_t>(k.j) + dj;
+          const std::int64_t n = std::int64_t{1} << k.level;
+          if (i < 0 || j < 0 || i >= n || j >= n) continue;
+          const CellKey q{static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), k.level};
+          if (tree.find_containing(q) < 0) finer = true;
+        }
+      if (finer) {
+        tree.split(leaf);
+        changed = true;
+        continue;
+      }
+      std::vector<std::uint32_t> created;
+      tree.refine_region(k.level, static_cast<std::int64_t>(k.i) - b, static_cast<std::int64_t>(k.j) - b,
+                         static_cast<std::int64_t>(k.i) + b, static_cast<std::int64_t>(k.j) + b, &created);
+      if (!created.empty()) changed = true;
+      break;
+    }
+  }
+  return changed;
+}
+
+void FeatureTree::refine() {
+  // 1. Split rules, top-down from every current leaf.
+  std::vector<std::uint32_t> work = tree.leaves();
+  while (!work.empty()) {
+    const std::uint32_t c = work.back();
+    work.pop_back();
+    if (!tree.is_leaf(c) || !wants_split(c)) continue;
+    const auto kids = tree.split(c);
+    work.insert(work.end(), kids.begin(), kids.end());
+  }
+  // 2. Vertex blocks and balance, until both hold.
+  for (int round = 0; round < 64; ++round) {
+    const std::size_t before = tree.cells().size();
+    refine_vertex_blocks();
+    tree.balance();
+    if (tree.cells().size() == before) return;
+  }
+  throw MeshingError("quadtree refinement did not settle (vertex blocks vs. balance)");
+}
+
+}  // namespace nicemesh::quadtree

@@ -1,0 +1,77 @@
+// Refinement of the quadtree against the domain boundary (paper section 4):
+// the split rules, the local uniform block at every vertex, the size cap and
+// 2:1 balance; plus the per-cell feature lists and inside/outside status that
+// the region classification needs.
+#pragma once
+
+#include "domain/boundary.hpp"
+#include "quadtree/quadtree.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace nicemesh::quadtree {
+
+struct RefineOptions {
+  // Largest cell side allowed inside the domain (from the size options).
+  double max_cell = std::numeric_limits<double>::infinity();
+  // A cell "sees" the features within `reach` cell sides of it: its feature
+  // lists hold the edges and vertices meeting the cell grown by reach * g on
+  // every side. Split rules look at that neighbourhood, which gives the
+  // clearance between non-adjacent features that the boundary bands need.
+  double reach = 2.0;
+  // Half-width, in cells, of the uniform block of equal cells around every
+  // input vertex (2 -> a 5 x 5 block).
+  int vertex_block = 2;
+};
+
+enum class CentreStatus : std::int8_t { unknown, inside, outside, on_boundary };
+
+class FeatureTree {
+ public:
+  FeatureTree(const detail::Boundary& boundary, const RefineOptions& options);
+
+  // Applies the split rules, the vertex blocks, the size cap and 2:1 balance
+  // until all hold together.
+  void refine();
+
+  // Splits a leaf, keeping the feature lists (used for later refinements).
+  void split(std::uint32_t cell) { tree.split(cell); }
+
+  const Quadtree& quadtree() const { return tree; }
+  Quadtree& quadtree() { return tree; }
+  const std::vector<std::uint32_t>& edges_near(std::uint32_t cell) const { return edges_[cell]; }
+  const detail::Boundary& boundary() const { return boundary_; }
+  const RefineOptions& options() const { return options_; }
+
+  // Is the centre of the cell inside the domain? Exact side tests against the
+  // nearest boundary feature (found in the cell's or an ancestor's list).
+  CentreStatus centre_status(std::uint32_t cell);
+  // Distance from the closed cell to the boundary, capped at reach * g.
+  double distance_to_boundary(std::uint32_t cell) const;
+  // Leaf containing p (the lower-left one when p is on cell sides).
+  std::uint32_t leaf_containing(const Point& p) const;
+
+  // Inside/outside of an arbitrary point, using the given cell's lists (p
+  // must lie in that cell); exact side test against the nearest feature.
+  CentreStatus point_status(const Point& p, std::uint32_t cell);
+
+ private:
+  bool wants_split(std::uint32_t cell);
+  void on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids);
+  CentreStatus decide(const Point& p, std::uint32_t edge) const;
+  Point grown_lo(const CellKey& k) const;
+  Point grown_hi(const CellKey& k) const;
+  bool refine_vertex_blocks();
+
+  const detail::Boundary& boundary_;
+  RefineOptions options_;
+  Quadtree tree;
+  std::vector<std::vector<std::uint32_t>> edges_;   // per cell index
+  std::vector<std::vector<std::uint32_t>> verts_;   // per cell index
+  std::vector<std::int64_t> parent_;
+  std::vector<CentreStatus> status_;
+};
+
+}  // namespace nicemesh::quadtree

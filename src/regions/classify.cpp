@@ -1,0 +1,387 @@
+#include "regions/classify.hpp"
+
+#include "geometry/point_key.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+namespace nicemesh::regions {
+namespace {
+
+using quadtree::CellKey;
+using quadtree::CentreStatus;
+using quadtree::FeatureTree;
+
+using geometry::key_of;
+using geometry::PointKey;
+using geometry::PointKeyHash;
+
+// A directed piece of the interior region's boundary, interior on its left.
+struct StairEdge {
+  Point a, b;
+  bool has_mid = false;  // optional midpoint (whole side faces one band leaf)
+  Point mid;
+  std::uint32_t owner = 0;  // interior leaf on the left
+  int side = 0;
+  std::uint32_t band_leaf = 0;  // leaf on the right
+};
+
+struct UnionFind {
+  std::vector<std::uint32_t> p;
+  explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { p[find(a)] = find(b); }
+};
+
+class Classifier {
+ public:
+  Classifier(FeatureTree& ft, const ClassifyOptions& o) : ft_(ft), qt_(ft.quadtree()), opt_(o) {}
+
+  Classification run();
+
+ private:
+  bool in_domain(std::uint32_t c) {
+    const CentreStatus s = ft_.centre_status(c);
+    return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
+  }
+  void classify_leaves();
+  bool uniform_bands(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
+                     const std::vector<int>& ring_loop);
+  int side_away_from_boundary(std::uint32_t c) const;
+  void stair_edges(std::vector<StairEdge>& out);
+  std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges, std::vector<Point>& pinches);
+  void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
+  bool match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
+             std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split);
+  double clearance_ratio(std::uint32_t c) const {
+    return ft_.distance_to_boundary(c) / qt_.size(qt_.cells()[c].key);
+  }
+
+  FeatureTree& ft_;
+  quadtree::Quadtree& qt_;
+  ClassifyOptions opt_;
+  std::vector<std::uint8_t> interior_;
+  std::vector<std::uint32_t> leaves_;
+  std::vector<std::uint32_t> nb_;
+};
+
+int Classifier::side_away_from_boundary(std::uint32_t c) const {
+  // The side of the cell opposite to the direction of the nearest boundary
+  // point (by the dominant axis of that direction), or -1 if none is near.
+  const auto& b = ft_.boundary();
+  const Point o = qt_.centre(qt_.cells()[c].key);
+  double best = std::numeric_limits<double>::infinity();
+  Point near{};
+  for (std::uint32_t e : ft_.edges_near(c)) {
+    const Point& a = b.vertices[b.edges[e].a];
+    const Point& q = b.vertices[b.edges[e].b];
+    const double dx = q.x - a.x, dy = q.y - a.y;
+    double t = ((o.x - a.x) * dx + (o.y - a.y) * dy) / (dx * dx + dy * dy);
+    t = std::clamp(t, 0.0, 1.0);
+    const Point f{a.x + t * dx, a.y + t * dy};
+    const double d = std::hypot(f.x - o.x, f.y - o.y);
+    if (d < best) {
+      best = d;
+      near = f;
+    }
+  }
+  if (!std::isfinite(best)) return -1;
+  const double vx = near.x - o.x, vy = near.y - o.y;
+  if (std::fabs(vx) >= std::fabs(vy)) return vx > 0 ? quadtree::kLeft : quadtree::kRight;
+  return vy > 0 ? quadtree::kBottom : quadtree::kTop;
+}
+
+void Classifier::classify_leaves() {
+  leaves_ = qt_.leaves();
+  interior_.assign(qt_.cells().size(), 0);
+  for (std::uint32_t c : leaves_) {
+    const double g = qt_.size(qt_.cells()[c].key);
+    interior_[c] = ft_.centre_status(c) == CentreStatus::inside && ft_.distance_to_boundary(c) >= opt_.alpha * g;
+  }
+}
+
+void Classifier::stair_edges(std::vector<StairEdge>& out) {
+  out.clear();
+  for (std::uint32_t c : leaves_) {
+    if (!interior_[c]) continue;
+    const CellKey& k = qt_.cells()[c].key;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(c, s, nb_);
+      const Point a = qt_.corner(k, s), b = qt_.corner(k, (s + 1) % 4), m = qt_.side_midpoint(k, s);
+      if (nb_.size() == 1) {
+        if (interior_[nb_[0]]) continue;
+        StairEdge e{a, b, true, m, c, s, nb_[0]};
+        out.push_back(e);
+      } else if (nb_.size() == 2) {
+        if (!interior_[nb_[0]]) out.push_back(StairEdge{a, m, false, {}, c, s, nb_[0]});
+        if (!interior_[nb_[1]]) out.push_back(StairEdge{m, b, false, {}, c, s, nb_[1]});
+      } else {
+        throw MeshingError("internal: interior cell on the root boundary or unbalanced tree",
+                           qt_.centre(k));
+      }
+    }
+  }
+}
+
+std::vector<std::vector<std::uint32_t>> Classifier::link(const std::vector<StairEdge>& edges,
+                                                         std::vector<Point>& pinches) {
+  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> start;
+  start.reserve(edges.size() * 2);
+  pinches.clear();
+  for (std::uint32_t e = 0; e < edges.size(); ++e) {
+    auto [it, fresh] = start.emplace(key_of(edges[e].a), e);
+    if (!fresh) pinches.push_back(edges[e].a);
+  }
+  std::vector<std::vector<std::uint32_t>> loops;
+  if (!pinches.empty()) return loops;
+  std::vector<std::uint8_t> used(edges.size(), 0);
+  for (std::uint32_t e0 = 0; e0 < edges.size(); ++e0) {
+    if (used[e0]) continue;
+    std::vector<std::uint32_t> loop;
+    std::uint32_t e = e0;
+    while (!used[e]) {
+      used[e] = 1;
+      loop.push_back(e);
+      auto it = start.find(key_of(edges[e].b));
+      if (it == start.end()) throw MeshingError("internal: open staircase", edges[e].b);
+      e = it->second;
+    }
+    if (e != e0) throw MeshingError("internal: staircase does not close", edges[e].a);
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+void Classifier::remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops) {
+  // Pinches: two interior cells meeting at a corner with band on both other
+  // sides. Demote the one with less clearance until none is left.
+  for (int pass = 0;; ++pass) {
+    stair_edges(edges);
+    std::vector<Point> pinches;
+    loops = link(edges, pinches);
+    if (pinches.empty()) return;
+    if (pass > 1000) throw MeshingError("internal: pinch removal does not settle", pinches[0]);
+    std::unordered_map<PointKey, std::vector<std::uint32_t>, PointKeyHash> owners;
+    for (const Point& p : pinches) owners[key_of(p)];
+    for (const StairEdge& e : edges) {
+      auto ia = owners.find(key_of(e.a));
+      if (ia != owners.end()) ia->second.push_back(e.owner);
+      auto ib = owners.find(key_of(e.b));
+      if (ib != owners.end()) ib->second.push_back(e.owner);
+    }
+    for (auto& [k, list] : owners) {
+      std::uint32_t worst = list[0];
+      for (std::uint32_t c : list)
+        if (clearance_ratio(c) < clearance_ratio(worst)) worst = c;
+      interior_[worst] = 0;
+    }
+  }
+}
+
+// Matches rings to staircases through the band components. Returns true when
+// every ring has exactly one; otherwise demotes interior islands (returns
+// false with to_split empty) or lists the band leaves to split.
+bool Classifier::match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
+                       std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split) {
+  const auto& boundary = ft_.boundary();
+  to_split.clear();
+  UnionFind uf(qt_.cells().size());
+  std::vector<std::uint8_t> band(qt_.cells().size(), 0);
+  for (std::uint32_t c : leaves_) band[c] = !interior_[c] && in_domain(c);
+  for (std::uint32_t c : leaves_) {
+    if (!band[c]) continue;
+    for (int s : {quadtree::kRight, quadtree::kTop}) {
+      qt_.side_neighbours(c, s, nb_);
+      for (std::uint32_t n : nb_)
+        if (band[n]) uf.unite(c, n);
+    }
+  }
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> comp_rings, comp_loops;
+  for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
+    std::uint32_t e = 0;
+    while (boundary.edges[e].ring != r) ++e;
+    const std::uint32_t leaf = ft_.leaf_containing(boundary.vertices[boundary.edges[e].a]);
+    if (!band[leaf])
+      throw MeshingError("internal: ring vertex in an interior cell", qt_.centre(qt_.cells()[leaf].key));
+    comp_rings[uf.find(leaf)].push_back(r);
+  }
+  for (std::uint32_t l = 0; l < loops.size(); ++l) {
+    const std::uint32_t leaf = edges[loops[l][0]].band_leaf;
+    if (!band[leaf])
+      throw MeshingError("internal: staircase beside a cell outside the domain", edges[loops[l][0]].a);
+    comp_loops[uf.find(leaf)].push_back(l);
+  }
+  // A band component without a ring is a pocket of inside cells that lacked
+  // clearance only relative to their own size: they are inside and away
+  // from the boundary, so they become interior cells.
+  bool demoted = false;
+  for (auto& [comp, ls] : comp_loops) {
+    if (comp_rings.count(comp)) continue;
+    for (std::uint32_t c : leaves_)
+      if (band[c] && uf.find(c) == comp) {
+        if (ft_.centre_status(c) != CentreStatus::inside || ft_.distance_to_boundary(c) == 0)
+          throw MeshingError("internal: band pocket touching the boundary without a ring",
+                             qt_.centre(qt_.cells()[c].key));
+        interior_[c] = 1;
+        demoted = true;
+      }
+  }
+  std::vector<std::uint8_t> bad(qt_.cells().size(), 0);
+  ring_loop.assign(boundary.num_rings, -1);
+  for (auto& [comp, rs] : comp_rings) {
+    auto it = comp_loops.find(comp);
+    const std::size_t nloops = it == comp_loops.end() ? 0 : it->second.size();
+    if (rs.size() == 1 && nloops == 1) {
+      ring_loop[rs[0]] = static_cast<int>(it->second[0]);
+      continue;
+    }
+    if (rs.size() == 1 && nloops > 1) {
+      // Islands of interior cells inside the band: keep the longest
+      // staircase, demote the cells along the others.
+      auto ls = it->second;
+      std::sort(ls.begin(), ls.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return loops[a].size() > loops[b].size(); });
+      for (std::size_t q = 1; q < ls.size(); ++q)
+        for (std::uint32_t e : loops[ls[q]]) interior_[edges[e].owner] = 0;
+      demoted = true;
+      continue;
+    }
+    bad[comp] = 1;  // two rings share a band, or a ring has no staircase
+  }
+  for (std::uint32_t c : leaves_)
+    if (band[c] && bad[uf.find(c)]) to_split.push_back(c);
+  return !demoted && to_split.empty();
+}
+
+bool Classifier::uniform_bands(const std::vector<StairEdge>& edges,
+                               const std::vector<std::vector<std::uint32_t>>& loops,
+                               const std::vector<int>& ring_loop) {
+  const auto& boundary = ft_.boundary();
+  // Band leaves per ring: the band leaves beside the staircase, and every
+  // leaf that meets the ring.
+  std::vector<std::uint32_t> level(boundary.num_rings, 0);
+  std::vector<std::vector<std::uint32_t>> cells(boundary.num_rings);
+  for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
+    for (std::uint32_t e : loops[static_cast<std::size_t>(ring_loop[r])]) {
+      cells[r].push_back(edges[e].owner);
+      cells[r].push_back(edges[e].band_leaf);
+    }
+  }
+  for (std::uint32_t c : leaves_) {
+    if (interior_[c]) continue;
+    if (ft_.distance_to_boundary(c) > 0) continue;
+    for (std::uint32_t e : ft_.edges_near(c)) {
+      const auto& ed = boundary.edges[e];
+      const Point lo = qt_.lower_left(qt_.cells()[c].key);
+      const double g = qt_.size(qt_.cells()[c].key);
+      if (detail::squared_distance_segment_box(boundary.vertices[ed.a], boundary.vertices[ed.b], lo,
+                                               {lo.x + g, lo.y + g}) == 0)
+        cells[ed.ring].push_back(c);
+    }
+  }
+  std::vector<std::uint32_t> to_split;
+  for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
+    for (std::uint32_t c : cells[r]) level[r] = std::max(level[r], qt_.cells()[c].key.level);
+    for (std::uint32_t c : cells[r])
+      if (qt_.cells()[c].key.level < level[r]) to_split.push_back(c);
+  }
+  if (to_split.empty()) return false;
+  for (std::uint32_t c : to_split)
+    if (qt_.is_leaf(c)) ft_.split(c);
+  ft_.refine();
+  return true;
+}
+
+Classification Classifier::run() {
+  const auto& boundary = ft_.boundary();
+  for (int round = 0; round < 400; ++round) {
+    classify_leaves();
+    // The band must not be coarser than the staircase behind it: a band
+    // leaf with a smaller interior leaf on its side away from the boundary
+    // would make the band several staircase steps thick (slivers). Split it.
+    // (Only "behind", not beside: beside is a step of the staircase, and
+    // splitting there would spread the small size along the whole edge.)
+    {
+      std::vector<std::uint32_t> coarse;
+      for (std::uint32_t c : leaves_) {
+        if (interior_[c] || !in_domain(c)) continue;
+        const int behind = side_away_from_boundary(c);
+        if (behind < 0) continue;
+        qt_.side_neighbours(c, behind, nb_);
+        const std::uint32_t level = qt_.cells()[c].key.level;
+        for (std::uint32_t n : nb_)
+          if (interior_[n] && qt_.cells()[n].key.level > level) {
+            coarse.push_back(c);
+            break;
+          }
+      }
+      if (!coarse.empty()) {
+        for (std::uint32_t c : coarse)
+          if (qt_.is_leaf(c)) ft_.split(c);
+        ft_.refine();
+        continue;
+      }
+    }
+    std::vector<StairEdge> edges;
+    std::vector<std::vector<std::uint32_t>> loops;
+    std::vector<int> ring_loop;
+    std::vector<std::uint32_t> to_split;
+    bool matched = false;
+    for (int pass = 0; pass < 200; ++pass) {
+      remove_pinches(edges, loops);
+      if (match(edges, loops, ring_loop, to_split)) {
+        matched = true;
+        break;
+      }
+      if (!to_split.empty()) break;
+    }
+    if (!matched) {
+      if (to_split.empty()) throw MeshingError("internal: staircase matching does not settle");
+      for (std::uint32_t c : to_split)
+        if (qt_.is_leaf(c)) ft_.split(c);
+      ft_.refine();
+      continue;
+    }
+    // One cell size per band: every staircase cell and every band leaf of a
+    // ring has the ring's smallest such size. Size transitions then happen
+    // behind the staircase, among interior cells, where the square templates
+    // absorb them; a band of constant thickness has no shoulders (a change
+    // of thickness along an edge needs Steiner points inside the band, which
+    // the band program does not place). Costs: near the boundary the mesh is
+    // as fine as the ring's finest feature (README, limitations).
+    if (uniform_bands(edges, loops, ring_loop)) continue;
+    Classification result;
+    result.interior = interior_;
+    result.leaves = leaves_;
+    result.stairs.resize(boundary.num_rings);
+    for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
+      for (std::uint32_t e : loops[static_cast<std::size_t>(ring_loop[r])]) {
+        const StairEdge& se = edges[e];
+        const double g = qt_.size(qt_.cells()[se.owner].key);
+        result.stairs[r].vertices.push_back(StairVertex{se.a, false, -1, -1, se.owner, g});
+        if (se.has_mid)
+          result.stairs[r].vertices.push_back(
+              StairVertex{se.mid, true, static_cast<std::int64_t>(se.owner), se.side, se.owner, g});
+      }
+    }
+    return result;
+  }
+  throw MeshingError("could not separate the boundary bands of the rings after 400 refinement rounds");
+}
+
+}  // namespace
+
+Classification classify(FeatureTree& tree, const ClassifyOptions& options) {
+  Classifier c(tree, options);
+  return c.run();
+}
+
+}  // namespace nicemesh::regions

@@ -1,0 +1,52 @@
+// Classification of the quadtree leaves against the domain, and the
+// staircases: the boundaries of the union of interior cells.
+//
+// A leaf is an *interior cell* when its centre is inside the domain and the
+// closed cell keeps a clearance of at least alpha * g from the boundary
+// (g its side). Interior cells are triangulated by the square templates
+// (mesh/); everything else inside the domain is the *band* of some ring: the
+// region between the ring and its staircase, triangulated by regions/band.
+#pragma once
+
+#include "quadtree/refine.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace nicemesh::regions {
+
+// A vertex of a staircase. Optional vertices are midpoints of an interior
+// cell's side that faces the band in one piece; the band may use them or not.
+struct StairVertex {
+  Point p;
+  bool optional = false;
+  std::int64_t owner = -1;   // for optional midpoints: the interior leaf
+  int owner_side = -1;       // and its side
+  std::uint32_t cell = 0;       // the interior leaf the vertex belongs to (for feature lookups)
+  double g = 0;              // size of the interior cell the vertex belongs to
+};
+
+// A closed staircase, with the interior cells on its left: ring direction.
+struct Staircase {
+  std::vector<StairVertex> vertices;
+};
+
+struct Classification {
+  std::vector<std::uint8_t> interior;   // per cell index
+  std::vector<std::uint32_t> leaves;
+  // One staircase per ring (index = ring). Filled by classify().
+  std::vector<Staircase> stairs;
+};
+
+struct ClassifyOptions {
+  double alpha = 0.5;
+};
+
+// Classifies the leaves, removes pinches (interior cells that meet only at a
+// corner along the band), and matches every ring to exactly one staircase.
+// Where the bands of two rings are not separated by interior cells (or a
+// ring has no staircase), the band cells there are split and the tree
+// rebalanced, until every ring has its own band.
+Classification classify(quadtree::FeatureTree& tree, const ClassifyOptions& options);
+
+}  // namespace nicemesh::regions
