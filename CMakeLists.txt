@@ -25,6 +25,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 add_compile_options(-ffp-contract=off)
 if(NICEMESH_SANITIZE)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # ASan instrumentation makes GCC 12 report false -Wmaybe-uninitialized
+    # inside libstdc++ (std::function, std::regex).
+    list(APPEND NICEMESH_WARNINGS -Wno-maybe-uninitialized)
+  endif()
   add_compile_options(-fsanitize=${NICEMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${NICEMESH_SANITIZE})
 endif()
@@ -54,6 +59,7 @@ set_target_properties(nicemesh_cli PROPERTIES OUTPUT_NAME nicemesh RUNTIME_OUTPU
 target_include_directories(nicemesh_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(nicemesh_cli PRIVATE ${NICEMESH_WARNINGS})
 target_link_libraries(nicemesh_cli PRIVATE nicemesh PkgConfig::GMPXX nlohmann_json::nlohmann_json)
+target_compile_definitions(nicemesh_cli PRIVATE NICEMESH_VERSION="${PROJECT_VERSION}")
 
 # --- install and the exported CMake package ---------------------------------
 install(TARGETS nicemesh EXPORT nicemeshTargets

@@ -189,8 +189,9 @@ void Quadtree::side_neighbours(std::uint32_t c, int side, std::vector<std::uint3
 }
 
 void Quadtree::balance() {
+  // Only cells made since the last balance can break it.
   std::deque<std::uint32_t> queue;
-  for (std::uint32_t c = 0; c < cells_.size(); ++c)
+  for (std::uint32_t c = balanced_upto_; c < cells_.size(); ++c)
     if (cells_[c].leaf) queue.push_back(c);
   while (!queue.empty()) {
     const std::uint32_t c = queue.front();
@@ -220,6 +221,7 @@ void Quadtree::balance() {
       }
     }
   }
+  balanced_upto_ = static_cast<std::uint32_t>(cells_.size());
 }
 
 void Quadtree::refine_region(std::uint32_t level, std::int64_t i0, std::int64_t j0, std::int64_t i1,

@@ -105,6 +105,7 @@ class Quadtree {
   std::uint32_t max_level_ = 0;
   std::vector<double> level_size_;
   std::vector<Cell> cells_;
+  std::uint32_t balanced_upto_ = 0;
   std::unordered_map<CellKey, std::uint32_t, CellKeyHash> index_;
 };
 

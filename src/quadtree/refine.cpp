@@ -212,8 +212,12 @@ bool FeatureTree::refine_vertex_blocks() {
 }
 
 void FeatureTree::refine() {
-  // 1. Split rules, top-down from every current leaf.
-  std::vector<std::uint32_t> work = tree.leaves();
+  // 1. Split rules, top-down from every leaf made since the last call (the
+  // older ones satisfied them already, and the rules only get easier to
+  // satisfy for smaller cells).
+  std::vector<std::uint32_t> work;
+  for (std::uint32_t c = refined_upto_; c < tree.cells().size(); ++c)
+    if (tree.is_leaf(c)) work.push_back(c);
   while (!work.empty()) {
     const std::uint32_t c = work.back();
     work.pop_back();
@@ -226,7 +230,10 @@ void FeatureTree::refine() {
     const std::size_t before = tree.cells().size();
     refine_vertex_blocks();
     tree.balance();
-    if (tree.cells().size() == before) return;
+    if (tree.cells().size() == before) {
+      refined_upto_ = static_cast<std::uint32_t>(tree.cells().size());
+      return;
+    }
   }
   throw MeshingError("quadtree refinement did not settle (vertex blocks vs. balance)");
 }

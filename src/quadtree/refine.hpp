@@ -42,6 +42,7 @@ class FeatureTree {
   const Quadtree& quadtree() const { return tree; }
   Quadtree& quadtree() { return tree; }
   const std::vector<std::uint32_t>& edges_near(std::uint32_t cell) const { return edges_[cell]; }
+  const std::vector<std::uint32_t>& vertices_near(std::uint32_t cell) const { return verts_[cell]; }
   const detail::Boundary& boundary() const { return boundary_; }
   const RefineOptions& options() const { return options_; }
 
@@ -72,6 +73,7 @@ class FeatureTree {
   std::vector<std::vector<std::uint32_t>> verts_;   // per cell index
   std::vector<std::int64_t> parent_;
   std::vector<CentreStatus> status_;
+  std::uint32_t refined_upto_ = 0;
 };
 
 }  // namespace nicemesh::quadtree

@@ -202,13 +202,25 @@ void BandSolver::build_upper(const Staircase& stairs) {
       double sweep = std::atan2(u.y - a.y, u.x - a.x) - phi_out;  // CCW from outgoing to incoming
       while (sweep <= 0) sweep += 2 * M_PI;
       std::vector<std::pair<double, Point>> fan;
+      auto add_fan = [&](double ccw, double r) {
+        // ccw: angle from the outgoing edge, counter-clockwise, inside the wedge.
+        const double margin = 5.0 / kRadToDeg;
+        if (!(ccw > margin && ccw < sweep - margin)) return;
+        const double phi = phi_out + ccw;
+        fan.emplace_back(-ccw + 1e-9 * r, Point{a.x + r * std::cos(phi), a.y + r * std::sin(phi)});
+      };
       for (int k : kFanDivisions)
         for (int t = 1; t < k; ++t)
-          for (double f : kFanRadii) {
-            const double phi = phi_out + sweep * (1.0 - static_cast<double>(t) / k);
-            fan.emplace_back(-(sweep * (1.0 - static_cast<double>(t) / k)) + 1e-6 * f,
-                             Point{a.x + f * reach * std::cos(phi), a.y + f * reach * std::sin(phi)});
-          }
+          for (double f : kFanRadii) add_fan(sweep * (1.0 - static_cast<double>(t) / k), f * reach);
+      // Towards the staircase vertices near the vertex: a point between the
+      // vertex and a staircase corner that points at it.
+      for (const StairVertex& sv : stairs.vertices) {
+        const double d = std::hypot(sv.p.x - a.x, sv.p.y - a.y);
+        if (sv.optional || d > 1.6 * reach) continue;
+        double ccw = std::atan2(sv.p.y - a.y, sv.p.x - a.x) - phi_out;
+        while (ccw < 0) ccw += 2 * M_PI;
+        for (double f : kFanRadii) add_fan(ccw, f * d);
+      }
       // In ring order: from the incoming edge's side clockwise to the outgoing one.
       std::sort(fan.begin(), fan.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
       upper_.back().fan_span = static_cast<std::int64_t>(fan.size()) + 1;
@@ -307,6 +319,7 @@ BandResult BandSolver::run(std::size_t s0, std::size_t u0, bool& ok, std::size_t
   // Window of U indices per chain position: around the nearest U point,
   // found by a monotone walk.
   std::vector<std::int64_t> lo(static_cast<std::size_t>(n + 1)), hi(static_cast<std::size_t>(n + 1));
+  std::vector<std::int64_t> fan_lo, fan_hi;
   {
     std::int64_t j = 0;
     auto d2 = [&](std::int64_t i, std::int64_t t) {
@@ -321,6 +334,25 @@ BandResult BandSolver::run(std::size_t s0, std::size_t u0, bool& ok, std::size_t
       if (i == n) j = m;
       lo[static_cast<std::size_t>(i)] = std::max<std::int64_t>(0, j - opt_.u_window);
       hi[static_cast<std::size_t>(i)] = std::min<std::int64_t>(m, j + opt_.u_window);
+    }
+    // A window that reaches into a reflex vertex's fan covers all of it
+    // (both copies of the vertex and every fan point between).
+    fan_lo.assign(static_cast<std::size_t>(m + 1), 0);
+    fan_hi.assign(static_cast<std::size_t>(m + 1), 0);
+    for (std::int64_t t = 0; t <= m; ++t) fan_lo[static_cast<std::size_t>(t)] = fan_hi[static_cast<std::size_t>(t)] = t;
+    for (std::int64_t t = 0; t <= m; ++t) {
+      if (U(t).fan_span <= 0) continue;
+      const std::int64_t e = std::min(m, t + U(t).fan_span);
+      for (std::int64_t q = t; q <= e; ++q) {
+        fan_lo[static_cast<std::size_t>(q)] = t;
+        fan_hi[static_cast<std::size_t>(q)] = e;
+      }
+    }
+    for (std::int64_t i = 0; i <= n; ++i) {
+      auto& l = lo[static_cast<std::size_t>(i)];
+      auto& h = hi[static_cast<std::size_t>(i)];
+      l = fan_lo[static_cast<std::size_t>(l)];
+      h = fan_hi[static_cast<std::size_t>(h)];
     }
     lo[0] = 0;
     hi[static_cast<std::size_t>(n)] = m;
@@ -424,8 +456,10 @@ BandResult BandSolver::run(std::size_t s0, std::size_t u0, bool& ok, std::size_t
       // Straight from copy to copy of a reflex vertex: it fans to the staircase.
       if (U(j).fan_span > 0 && j + U(j).fan_span <= m)
         relax(i, j + U(j).fan_span, cur, bk(Move::advance, -1, j + U(j).fan_span));
-      // Advance on the ring.
-      for (std::int64_t j2 = j + 1; j2 <= std::min(m, j + opt_.u_step); ++j2) {
+      // Advance on the ring (anywhere within a reflex vertex's fan).
+      const std::int64_t step_end =
+          U(j).fan_centre >= 0 ? std::max(j + opt_.u_step, fan_hi[static_cast<std::size_t>(j)]) : j + opt_.u_step;
+      for (std::int64_t j2 = j + 1; j2 <= std::min(m, step_end); ++j2) {
         const int k = u_step_triangles(j, j2, si, tris);
         if (k < 0) break;
         const Score s = extend(cur, tris, k, i, j, target_score(i, j2));

@@ -1,6 +1,7 @@
 #include "regions/classify.hpp"
 
 #include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +70,8 @@ class Classifier {
   quadtree::Quadtree& qt_;
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
+  std::vector<std::uint8_t> reflex_;
+  std::size_t uniform_start_leaves_ = 0;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
 };
@@ -100,11 +103,47 @@ int Classifier::side_away_from_boundary(std::uint32_t c) const {
 }
 
 void Classifier::classify_leaves() {
+  const auto& b = ft_.boundary();
+  if (reflex_.empty()) {
+    reflex_.assign(b.vertices.size(), 0);
+    for (std::uint32_t v = 0; v < b.vertices.size(); ++v)
+      reflex_[v] = geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
+                                      b.vertices[b.edges[b.next_edge[v]].b]) < 0;
+  }
   leaves_ = qt_.leaves();
   interior_.assign(qt_.cells().size(), 0);
   for (std::uint32_t c : leaves_) {
-    const double g = qt_.size(qt_.cells()[c].key);
-    interior_[c] = ft_.centre_status(c) == CentreStatus::inside && ft_.distance_to_boundary(c) >= opt_.alpha * g;
+    const auto& k = qt_.cells()[c].key;
+    const double g = qt_.size(k);
+    bool in = ft_.centre_status(c) == CentreStatus::inside && ft_.distance_to_boundary(c) >= opt_.alpha * g;
+    if (in) {
+      const Point lo = qt_.lower_left(k);
+      const Point hi{lo.x + g, lo.y + g};
+      for (std::uint32_t v : ft_.vertices_near(c)) {
+        if (!reflex_[v]) continue;
+        const Point& p = b.vertices[v];
+        const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+        const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+        if (std::hypot(dx, dy) < opt_.reflex_clearance * g) in = false;
+        // The two edges continued through the vertex into the domain count
+        // as edges for the clearance, so that the staircase turns the corner
+        // on the lines the two edge bands already use (no interior corner
+        // pointing at the vertex through a thin neck of band).
+        const Point& u = b.vertices[b.edges[b.prev_edge[v]].a];
+        const Point& w = b.vertices[b.edges[b.next_edge[v]].b];
+        const double lin = std::hypot(p.x - u.x, p.y - u.y), lout = std::hypot(w.x - p.x, w.y - p.y);
+        const double reach = 3 * g;
+        const Point ext_in{p.x + (p.x - u.x) / lin * reach, p.y + (p.y - u.y) / lin * reach};
+        const Point ext_out{p.x - (w.x - p.x) / lout * reach, p.y - (w.y - p.y) / lout * reach};
+        const double a2 = opt_.alpha * g * opt_.alpha * g;
+        // Band where the two continued edge bands overlap: the corner
+        // rectangle between the vertex and the staircase's corner.
+        if (detail::squared_distance_segment_box(p, ext_in, lo, hi) < a2 &&
+            detail::squared_distance_segment_box(p, ext_out, lo, hi) < a2)
+          in = false;
+      }
+    }
+    interior_[c] = in;
   }
 }
 
@@ -294,6 +333,18 @@ bool Classifier::uniform_bands(const std::vector<StairEdge>& edges,
       if (qt_.cells()[c].key.level < level[r]) to_split.push_back(c);
   }
   if (to_split.empty()) return false;
+  if (uniform_start_leaves_ == 0) uniform_start_leaves_ = leaves_.size();
+  if (leaves_.size() > 16 * uniform_start_leaves_ && leaves_.size() > 400000) {
+    // One size per band: a ring whose finest feature is far smaller than
+    // the ring makes the whole band that fine. Refuse instead of running
+    // for minutes (graded bands are future work, README "Limitations").
+    const Point where = qt_.centre(qt_.cells()[to_split[0]].key);
+    throw MeshingError("the boundary band would need more than " + std::to_string(leaves_.size()) +
+                           " cells: this ring's finest feature is too small relative to the ring for the "
+                           "uniform-band engine (graded bands are not supported yet); near (" +
+                           std::to_string(where.x) + ", " + std::to_string(where.y) + ")",
+                       where);
+  }
   for (std::uint32_t c : to_split)
     if (qt_.is_leaf(c)) ft_.split(c);
   ft_.refine();
@@ -357,7 +408,7 @@ Classification Classifier::run() {
     // of thickness along an edge needs Steiner points inside the band, which
     // the band program does not place). Costs: near the boundary the mesh is
     // as fine as the ring's finest feature (README, limitations).
-    if (uniform_bands(edges, loops, ring_loop)) continue;
+    if (opt_.uniform_bands && uniform_bands(edges, loops, ring_loop)) continue;
     Classification result;
     result.interior = interior_;
     result.leaves = leaves_;

@@ -40,6 +40,11 @@ struct Classification {
 
 struct ClassifyOptions {
   double alpha = 0.5;
+  // Clearance from reflex vertices, in cell sides: the band must leave room
+  // for the fan around the vertex.
+  double reflex_clearance = 0.5;
+  // Refine every band to one cell size (see classify.cpp).
+  bool uniform_bands = true;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a
