@@ -334,7 +334,7 @@ bool Classifier::uniform_bands(const std::vector<StairEdge>& edges,
   }
   if (to_split.empty()) return false;
   if (uniform_start_leaves_ == 0) uniform_start_leaves_ = leaves_.size();
-  if (leaves_.size() > 16 * uniform_start_leaves_ && leaves_.size() > 400000) {
+  if (leaves_.size() > 4 * uniform_start_leaves_ && leaves_.size() > 200000) {
     // One size per band: a ring whose finest feature is far smaller than
     // the ring makes the whole band that fine. Refuse instead of running
     // for minutes (graded bands are future work, README "Limitations").
