@@ -6,37 +6,9 @@
 #include <vector>
 
 #include "io/formats.hpp"
+#include "io/output_file.hpp"
 
 namespace nicemesh::io {
-namespace {
-
-// A FILE* that is closed on every path and whose write errors become
-// exceptions (a full disk must not leave a silently truncated mesh).
-class OutputFile {
- public:
-  explicit OutputFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "wb")) {
-    if (file_ == nullptr) throw Error("cannot open '" + path + "' for writing: " + std::strerror(errno));
-  }
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
-  ~OutputFile() {
-    if (file_ != nullptr) std::fclose(file_);
-  }
-  std::FILE* get() const { return file_; }
-  void close() {
-    const bool failed = std::ferror(file_) != 0;
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
-    if (failed || rc != 0) throw Error("error writing '" + path_ + "': " + std::strerror(errno));
-  }
-
- private:
-  std::string path_;
-  std::FILE* file_;
-};
-
-}  // namespace
-
 void write_triangle(const std::string& base, const Mesh& mesh) {
   // Node marker: the marker of a boundary edge at the vertex (the first
   // non-zero one), else 0 — Triangle's convention for boundary nodes.

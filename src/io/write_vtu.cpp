@@ -7,35 +7,9 @@
 
 #include "geometry/predicates.hpp"
 #include "io/formats.hpp"
+#include "io/output_file.hpp"
 
 namespace nicemesh::io {
-namespace {
-
-class OutputFile {
- public:
-  explicit OutputFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "wb")) {
-    if (file_ == nullptr) throw Error("cannot open '" + path + "' for writing: " + std::strerror(errno));
-  }
-  OutputFile(const OutputFile&) = delete;
-  OutputFile& operator=(const OutputFile&) = delete;
-  ~OutputFile() {
-    if (file_ != nullptr) std::fclose(file_);
-  }
-  std::FILE* get() const { return file_; }
-  void close() {
-    const bool failed = std::ferror(file_) != 0;
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
-    if (failed || rc != 0) throw Error("error writing '" + path_ + "': " + std::strerror(errno));
-  }
-
- private:
-  std::string path_;
-  std::FILE* file_;
-};
-
-}  // namespace
-
 void write_vtu(const std::string& path, const Mesh& mesh) {
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     for (std::uint32_t v : mesh.triangles[i]) {
