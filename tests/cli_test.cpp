@@ -426,8 +426,8 @@ TEST_F(CliTest, CheckAcceptsTheMeshItWroteAndRejectsACorruptedOne) {
 
 // Every rectilinear CG:SHOP instance either meshes with the guarantees
 // (checker ok, every angle >= 25 degrees) or is refused with exit 1 and
-// nothing written (G6). Which ones mesh today is listed in the README; the
-// smallest example instance is a regression case that must mesh.
+// nothing written (G6). Which ones mesh today is listed in the README; those
+// are regression cases that must keep meshing.
 TEST_F(CliTest, CgshopOrthogonalInstancesMeshOrFailCleanly) {
   const fs::path root = fs::path(NICEMESH_SOURCE_DIR) / "../shared/data/cgshop2025";
   if (!fs::exists(root)) GTEST_SKIP() << "shared data not found at " << root;
@@ -459,7 +459,9 @@ TEST_F(CliTest, CgshopOrthogonalInstancesMeshOrFailCleanly) {
       EXPECT_NE(meshed.err.find("meshing failed"), std::string::npos) << meshed.err;
       EXPECT_TRUE(fs::is_empty(out)) << instance << ": a failed run left files behind";
     }
-    if (stem == "cgshop2025_examples_ortho_10_ff68423e.instance") {
+    // Regression cases: these mesh today.
+    if (stem == "cgshop2025_examples_ortho_10_ff68423e.instance" || stem == "ortho_20_e2aff192.instance" ||
+        stem == "ortho_40_df58ce3b.instance") {
       EXPECT_EQ(meshed.exit_status, 0) << "regression: " << meshed.err;
     }
   }

@@ -47,8 +47,8 @@ struct BandResult {
 };
 
 struct BandOptions {
-  int u_window = 12;   // U candidates considered around each chain vertex
-  int u_step = 7;      // longest U advance (candidates skipped + 1)
+  int u_window = 16;   // U candidates considered around each chain vertex
+  int u_step = 10;     // longest U advance (candidates skipped + 1)
   int starts = 4;      // start bridges tried
 };
 
