@@ -48,9 +48,10 @@ struct Cell {
 
 class Quadtree {
  public:
-  // Root: the smallest power-of-two square, with corner at a multiple of its
-  // side, that contains [lo, hi] with a margin of a quarter of the extent on
-  // every side (so no cell touching the root boundary meets the domain).
+  // Root: the smallest power-of-two square, with corner at a multiple of a
+  // quarter of its side, that contains [lo, hi] with a margin of a quarter of
+  // the extent on every side (so no cell touching the root boundary meets
+  // the domain).
   Quadtree(Point lo, Point hi);
 
   double root_size() const { return root_size_; }

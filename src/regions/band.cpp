@@ -356,9 +356,6 @@ BandResult BandSolver::run(std::size_t s0, std::size_t u0, bool& ok, std::size_t
     }
     lo[0] = 0;
     hi[static_cast<std::size_t>(n)] = m;
-    // Windows must not shrink backwards: keep lo monotone.
-    for (std::int64_t i = 1; i <= n; ++i)
-      lo[static_cast<std::size_t>(i)] = std::max(lo[static_cast<std::size_t>(i)], std::int64_t{0});
   }
   std::vector<std::size_t> offset(static_cast<std::size_t>(n + 2), 0);
   for (std::int64_t i = 0; i <= n; ++i)
