@@ -11,7 +11,7 @@
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "quadtree/refine.hpp"
-#include "regions/band.hpp"
+#include "regions/rect_band.hpp"
 #include "regions/classify.hpp"
 
 #include <chrono>
@@ -110,7 +110,7 @@ Result mesh(const Domain& domain, const Options& options) {
   std::vector<regions::BandResult> bands;
   bands.reserve(cls.stairs.size());
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(regions::triangulate_band(tree, r, cls.stairs[r]));
+    bands.push_back(regions::rectilinear_band(tree, r, cls.stairs[r]));
   clock.lap("boundary bands");
 
   result.mesh = detail::assemble_mesh(vd, tree, cls, bands);

@@ -173,7 +173,7 @@ TEST_P(RectilinearProperty, DISABLED_MeshesNicely) {
 // with a MeshingError -- never a bad mesh, a crash or another exception --
 // and the number that mesh does not fall below today's count.
 TEST(RectilinearPropertySuite, EveryDomainMeshesNicelyOrIsRefused) {
-  constexpr std::size_t kMeshedToday = 31;
+  constexpr std::size_t kMeshedToday = 51;
   std::map<std::string, std::array<std::size_t, 2>> tally;  // meshed, refused
   std::size_t meshed = 0;
   for (const Case& c : fixed_cases()) {

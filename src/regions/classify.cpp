@@ -381,6 +381,45 @@ Classification Classifier::run() {
         continue;
       }
     }
+    // Beside a reflex or straight vertex, the vertex region takes the side
+    // midpoints of the staircase cells (rect_band.hpp; without them its
+    // worst angle drops from 26.4 to 20 degrees in the census): interior
+    // leaves there must not be larger than the band leaves next to them.
+    {
+      std::vector<std::uint32_t> coarse;
+      const auto& bd = ft_.boundary();
+      for (std::uint32_t c : leaves_) {
+        if (!interior_[c] || ft_.vertices_near(c).empty()) continue;
+        const std::uint32_t level = qt_.cells()[c].key.level;
+        double band_size = 0;
+        for (int s = 0; s < 4 && band_size == 0; ++s) {
+          qt_.side_neighbours(c, s, nb_);
+          for (std::uint32_t nbr : nb_)
+            if (!interior_[nbr] && qt_.cells()[nbr].key.level > level) band_size = qt_.size(qt_.cells()[nbr].key);
+        }
+        if (band_size == 0) continue;
+        const Point lo = qt_.lower_left(qt_.cells()[c].key);
+        const double g = qt_.size(qt_.cells()[c].key);
+        for (std::uint32_t v : ft_.vertices_near(c)) {
+          const Point& p = bd.vertices[v];
+          const int turn = geometry::orient2d(bd.vertices[bd.edges[bd.prev_edge[v]].a], p,
+                                              bd.vertices[bd.edges[bd.next_edge[v]].b]);
+          if (turn > 0) continue;
+          const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+          const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+          if (std::max(dx, dy) < 3 * band_size) {
+            coarse.push_back(c);
+            break;
+          }
+        }
+      }
+      if (!coarse.empty()) {
+        for (std::uint32_t c : coarse)
+          if (qt_.is_leaf(c)) ft_.split(c);
+        ft_.refine();
+        continue;
+      }
+    }
     std::vector<StairEdge> edges;
     std::vector<std::vector<std::uint32_t>> loops;
     std::vector<int> ring_loop;

@@ -1,0 +1,21 @@
+// Quality of a candidate triangle, for the constructions that choose among
+// several: exact orientation and right-angle tests, floating-point angles
+// only for ranking.
+#pragma once
+
+#include "geometry/predicates.hpp"
+
+#include <algorithm>
+
+namespace nicemesh::geometry {
+
+// Smallest angle (degrees) of (a, b, c) if it is counter-clockwise and has no
+// obtuse angle (both exact), else -1.
+inline double nice_min_angle(const Point& a, const Point& b, const Point& c) {
+  if (orient2d(a, b, c) <= 0) return -1;
+  if (dot_sign(a, b, c) < 0 || dot_sign(b, c, a) < 0 || dot_sign(c, a, b) < 0) return -1;
+  const double x = angle_deg(a, b, c), y = angle_deg(b, c, a);
+  return std::min({x, y, 180.0 - x - y});
+}
+
+}  // namespace nicemesh::geometry
