@@ -22,3 +22,10 @@ set_target_properties(nicemesh_micro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 target_compile_options(nicemesh_micro_bench PRIVATE ${NICEMESH_WARNINGS})
 target_link_libraries(nicemesh_micro_bench PRIVATE nicemesh_bench_domain nicemesh PkgConfig::GMPXX
                       benchmark::benchmark)
+
+# Fingerprints of benchmark meshes (counts and hashes of vertices, triangles,
+# boundary edges, report): equal output before and after a speed-up.
+add_executable(nicemesh_mesh_digest mesh_digest.cpp)
+set_target_properties(nicemesh_mesh_digest PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_options(nicemesh_mesh_digest PRIVATE ${NICEMESH_WARNINGS})
+target_link_libraries(nicemesh_mesh_digest PRIVATE nicemesh_bench_domain nicemesh PkgConfig::GMPXX)

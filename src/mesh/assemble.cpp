@@ -2,29 +2,124 @@
 
 #include "geometry/point_key.hpp"
 
-#include <unordered_map>
+#include <bit>
+#include <cstdint>
 
 namespace nicemesh::detail {
 
 using geometry::key_of;
 using geometry::PointKey;
-using geometry::PointKeyHash;
+using quadtree::CellKey;
 
 namespace {
 
-class VertexMap {
+constexpr std::uint32_t kNoVertex = 0xFFFFFFFFu;
+
+// Exact deduplication of the points that are not quadtree grid points (see
+// VertexIndex): an open-addressing hash set of vertex indices (linear
+// probing, power-of-two table), keyed by the bit pattern of the point stored
+// in mesh.vertices itself. 4 bytes per slot, no nodes.
+class PointMap {
  public:
-  explicit VertexMap(Mesh& m) : mesh_(m) {}
+  PointMap(Mesh& m, std::size_t expected) : mesh_(m) { rehash(std::bit_ceil(expected * 2 + 16)); }
+
   std::uint32_t get(const Point& p) {
-    auto [it, fresh] = map_.emplace(key_of(p), static_cast<std::uint32_t>(mesh_.vertices.size()));
-    if (fresh) mesh_.vertices.push_back(p);
-    return it->second;
+    const PointKey k = key_of(p);
+    std::size_t h = mix(k) & mask_;
+    for (;;) {
+      const std::uint32_t s = slots_[h];
+      if (s == kNoVertex) break;
+      if (key_of(mesh_.vertices[s]) == k) return s;
+      h = (h + 1) & mask_;
+    }
+    const auto index = static_cast<std::uint32_t>(mesh_.vertices.size());
+    mesh_.vertices.push_back(p);
+    slots_[h] = index;
+    if (2 * ++count_ > slots_.size()) rehash(slots_.size() * 2);
+    return index;
   }
-  void reserve(std::size_t n) { map_.reserve(n); }
 
  private:
+  // splitmix64's finalizer over both coordinates: grid points are doubles
+  // with all-zero low mantissa bits, so the high bits must reach the index.
+  static std::size_t mix(const PointKey& k) {
+    std::uint64_t h = k.x ^ (k.y * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull);
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+
+  void rehash(std::size_t capacity) {
+    std::vector<std::uint32_t> old(capacity, kNoVertex);
+    old.swap(slots_);
+    mask_ = capacity - 1;
+    for (std::uint32_t v : old) {
+      if (v == kNoVertex) continue;
+      std::size_t h = mix(key_of(mesh_.vertices[v])) & mask_;
+      while (slots_[h] != kNoVertex) h = (h + 1) & mask_;
+      slots_[h] = v;
+    }
+  }
+
   Mesh& mesh_;
-  std::unordered_map<PointKey, std::uint32_t, PointKeyHash> map_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_ = 0;
+  std::size_t count_ = 0;
+};
+
+// Vertex numbers, assigned in order of first use. Every point has an owner:
+// the leaf whose half-open square [x, x+g) x [y, y+g) contains it. A point
+// that is its owner's lower-left corner (every cell corner is one; interior
+// cells find the owner by a short walk in the tree, without hashing) keeps
+// its number in a per-cell slot; any other point (centres, hanging
+// midpoints, band vertices off the grid) goes to a hash map. The route is a
+// function of the point alone, so equal points get one number.
+class VertexIndex {
+ public:
+  VertexIndex(Mesh& m, const quadtree::Quadtree& qt, std::size_t expected_other)
+      : mesh_(m), qt_(qt), corner_(qt.cells().size(), kNoVertex), other_(m, expected_other) {}
+
+  // Any point.
+  std::uint32_t get(const Point& p) { return get_owned(owner_of(p), p); }
+
+  // A point whose owner is known.
+  std::uint32_t get_owned(std::uint32_t owner, const Point& p) {
+    if (!(p == qt_.lower_left(qt_.cells()[owner].key))) return other_.get(p);
+    std::uint32_t& v = corner_[owner];
+    if (v == kNoVertex) {
+      v = static_cast<std::uint32_t>(mesh_.vertices.size());
+      mesh_.vertices.push_back(p);
+    }
+    return v;
+  }
+
+  // A point that is not a lower-left corner of its owner.
+  std::uint32_t get_other(const Point& p) { return other_.get(p); }
+
+  // The point p, the lower-left corner of the cell `k` (inside the root or
+  // not), near cell `from`.
+  std::uint32_t get_corner_of(std::uint32_t from, const CellKey& k, const Point& p) {
+    const std::uint64_t n = std::uint64_t{1} << k.level;
+    if (k.i >= n || k.j >= n) return other_.get(p);  // outside the root: never a template vertex
+    return get_owned(qt_.leaf_at_corner(from, k), p);
+  }
+
+ private:
+  std::uint32_t owner_of(const Point& p) const {
+    // Half-open descent: right/up at a centre line.
+    std::uint32_t c = 0;
+    while (!qt_.is_leaf(c)) {
+      const Point mid = qt_.centre(qt_.cells()[c].key);
+      const int di = p.x >= mid.x ? 1 : 0, dj = p.y >= mid.y ? 1 : 0;
+      c = qt_.child(c, dj != 0 ? (di != 0 ? 2 : 3) : (di != 0 ? 1 : 0));
+    }
+    return c;
+  }
+
+  Mesh& mesh_;
+  const quadtree::Quadtree& qt_;
+  std::vector<std::uint32_t> corner_;  // per cell index: its lower-left corner's vertex
+  PointMap other_;
 };
 
 }  // namespace
@@ -33,33 +128,68 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
                    const regions::Classification& cls, const std::vector<regions::BandResult>& bands) {
   const quadtree::Quadtree& qt = tree.quadtree();
   const auto& b = tree.boundary();
-  Mesh mesh;
-  VertexMap vm(mesh);
-  vm.reserve(cls.leaves.size() * 2 + domain.points.size());
-  for (const Point& p : domain.points) vm.get(p);
-  mesh.num_input_vertices = static_cast<std::uint32_t>(domain.points.size());
 
   // Side midpoints of interior cells: present where the neighbour across the
   // side is split (a hanging vertex of the balanced tree) or where the band
   // chose to use it.
+  // A leaf c has exactly two side neighbours on side s iff the cell of its
+  // size across s is split into two leaves along that side: found from the
+  // split cells (about a third as many as the leaves) looking back at a
+  // leaf of their own size.
   std::vector<std::uint8_t> mids(qt.cells().size(), 0);
   std::vector<std::uint32_t> nb;
-  for (std::uint32_t c : cls.leaves) {
-    if (!cls.interior[c]) continue;
+  std::size_t interior = 0;
+  for (std::uint32_t c : cls.leaves) interior += cls.interior[c] ? 1 : 0;
+  const auto& cells = qt.cells();
+  for (std::uint32_t n = 0; n < cells.size(); ++n) {
+    if (cells[n].leaf) continue;
     for (int s = 0; s < 4; ++s) {
-      qt.side_neighbours(c, s, nb);
-      if (nb.size() == 2) mids[c] |= static_cast<std::uint8_t>(1u << s);
+      // n's two children on its side s.
+      if (!qt.is_leaf(qt.child(n, s)) || !qt.is_leaf(qt.child(n, (s + 1) % 4))) continue;
+      qt.side_neighbours(n, s, nb);
+      if (nb.size() != 1) continue;
+      const std::uint32_t c = nb[0];
+      if (cells[c].key.level != cells[n].key.level || c >= cls.interior.size() || !cls.interior[c]) continue;
+      mids[c] |= static_cast<std::uint8_t>(1u << ((s + 2) % 4));
     }
   }
   for (const auto& band : bands)
     for (const auto& [cell, side] : band.used_midpoints) mids[cell] |= static_cast<std::uint8_t>(1u << side);
 
-  mesh.triangles.reserve(cls.leaves.size() * 4);
+  // Exact sizes, so that the arrays are allocated once.
+  std::size_t num_triangles = 0, band_vertices = 0, num_boundary_edges = 0, fan_vertices = 0;
   for (std::uint32_t c : cls.leaves) {
     if (!cls.interior[c]) continue;
-    const auto& k = qt.cells()[c].key;
+    const auto m = static_cast<std::size_t>(std::popcount(mids[c]));
+    num_triangles += mids[c] == 0 ? 2 : 4 + m;
+    fan_vertices += mids[c] == 0 ? 0 : 1 + m;
+  }
+  for (const auto& band : bands) {
+    num_triangles += band.triangles.size();
+    band_vertices += band.triangles.size() + band.ring_pieces.size();
+    num_boundary_edges += band.ring_pieces.size();
+  }
+
+  Mesh mesh;
+  // About one vertex per interior cell (corners are shared) plus the band's.
+  mesh.vertices.reserve(domain.points.size() + interior + interior / 8 + band_vertices);
+  mesh.triangles.reserve(num_triangles);
+  mesh.boundary_edges.reserve(num_boundary_edges);
+  VertexIndex vi(mesh, qt, domain.points.size() + band_vertices + fan_vertices);
+  for (const Point& p : domain.points) vi.get(p);
+  mesh.num_input_vertices = static_cast<std::uint32_t>(domain.points.size());
+
+  for (std::uint32_t c : cls.leaves) {
+    if (!cls.interior[c]) continue;
+    const CellKey k = cells[c].key;
+    const std::uint32_t l = k.level;
+    // Corners: c's own lower-left one, the others are the lower-left
+    // corners of the cells of c's size to the right, above right, above.
     std::uint32_t corner[4];
-    for (int q = 0; q < 4; ++q) corner[q] = vm.get(qt.corner(k, q));
+    corner[0] = vi.get_owned(c, qt.corner(k, 0));
+    corner[1] = vi.get_corner_of(c, CellKey{k.i + 1, k.j, l}, qt.corner(k, 1));
+    corner[2] = vi.get_corner_of(c, CellKey{k.i + 1, k.j + 1, l}, qt.corner(k, 2));
+    corner[3] = vi.get_corner_of(c, CellKey{k.i, k.j + 1, l}, qt.corner(k, 3));
     if (mids[c] == 0) {
       // Two right isosceles triangles: the fewest for a square.
       mesh.triangles.push_back({corner[0], corner[1], corner[2]});
@@ -68,11 +198,18 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     }
     // Fan from the centre: 45-45-90 triangles with a right angle at each
     // midpoint, or at the centre where a side has no midpoint.
-    const std::uint32_t centre = vm.get(qt.centre(k));
+    const std::uint32_t centre = vi.get_other(qt.centre(k));  // inside c, which owns it
     for (int s = 0; s < 4; ++s) {
       const std::uint32_t a = corner[s], e = corner[(s + 1) % 4];
       if (mids[c] & (1u << s)) {
-        const std::uint32_t m = vm.get(qt.side_midpoint(k, s));
+        const Point mp = qt.side_midpoint(k, s);
+        std::uint32_t m = 0;
+        switch (s) {
+          case quadtree::kBottom:
+          case quadtree::kLeft: m = vi.get_other(mp); break;  // on c's own side, c owns it
+          case quadtree::kRight: m = vi.get_corner_of(c, CellKey{2 * k.i + 2, 2 * k.j + 1, l + 1}, mp); break;
+          default: m = vi.get_corner_of(c, CellKey{2 * k.i + 1, 2 * k.j + 2, l + 1}, mp); break;
+        }
         mesh.triangles.push_back({centre, a, m});
         mesh.triangles.push_back({centre, m, e});
       } else {
@@ -81,11 +218,11 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     }
   }
   for (const auto& band : bands) {
-    for (const auto& t : band.triangles) mesh.triangles.push_back({vm.get(t[0]), vm.get(t[1]), vm.get(t[2])});
+    for (const auto& t : band.triangles) mesh.triangles.push_back({vi.get(t[0]), vi.get(t[1]), vi.get(t[2])});
     for (const auto& piece : band.ring_pieces) {
       BoundaryEdge be;
-      be.a = vm.get(piece.a);
-      be.b = vm.get(piece.b);
+      be.a = vi.get(piece.a);
+      be.b = vi.get(piece.b);
       be.segment = b.edges[piece.edge].segment;
       be.marker = domain.segments[be.segment].marker;
       mesh.boundary_edges.push_back(be);

@@ -1,11 +1,59 @@
 #include "mesh/quality.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 
 #include "geometry/predicates.hpp"
 
 namespace nicemesh::detail {
+
+namespace {
+
+// geometry::angle_deg(o, a, b) is atan2(|s|, c) in degrees, with c and s the
+// dot and cross products of a - o and b - o: a function of (|s|, c) alone.
+// Quadtree meshes repeat the same few (|s|, c) pairs millions of times (one
+// per template, level and orientation), so a small direct-mapped cache keyed
+// by their exact bit patterns returns the very same doubles without the
+// atan2. A miss calls angle_deg itself.
+class AngleCache {
+ public:
+  AngleCache() { slots_.fill(Slot{}); }
+
+  double angle(const Point& o, const Point& a, const Point& b) {
+    const double ux = a.x - o.x, uy = a.y - o.y, vx = b.x - o.x, vy = b.y - o.y;
+    const double c = ux * vx + uy * vy;
+    const double s = std::fabs(ux * vy - uy * vx);
+    std::uint64_t cb = 0, sb = 0;
+    std::memcpy(&cb, &c, 8);
+    std::memcpy(&sb, &s, 8);
+    // splitmix64's finalizer: the keys are doubles like g^2 whose low
+    // mantissa bits are all zero, so the high bits must reach the index.
+    std::uint64_t h = cb ^ (sb * 0x9E3779B97F4A7C15ull);
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+    h ^= h >> 31;
+    Slot& slot = slots_[h & (kSlots - 1)];
+    if (slot.used && slot.c == cb && slot.s == sb) return slot.angle;
+    const double angle = geometry::angle_deg(o, a, b);
+    slot = Slot{cb, sb, angle, true};
+    return angle;
+  }
+
+ private:
+  struct Slot {
+    std::uint64_t c = 0, s = 0;
+    double angle = 0;
+    bool used = false;
+  };
+  static constexpr std::size_t kSlots = 1024;
+  std::array<Slot, kSlots> slots_;
+};
+
+}  // namespace
 
 void compute_quality(const Mesh& mesh, QualityReport& report) {
   report.vertices = mesh.vertices.size();
@@ -14,6 +62,7 @@ void compute_quality(const Mesh& mesh, QualityReport& report) {
       mesh.vertices.size() > mesh.num_input_vertices ? mesh.vertices.size() - mesh.num_input_vertices : 0;
   report.angle_histogram.fill(0);
 
+  AngleCache cache;
   double min_angle = 180, max_angle = 0, min_steiner = 180;
   bool any_corner = false;
   const std::size_t num_vertices = mesh.vertices.size();
@@ -23,7 +72,7 @@ void compute_quality(const Mesh& mesh, QualityReport& report) {
     if (tri[0] >= num_vertices || tri[1] >= num_vertices || tri[2] >= num_vertices) continue;
     for (int corner = 0; corner < 3; ++corner) {
       const std::uint32_t o = tri[corner], a = tri[(corner + 1) % 3], b = tri[(corner + 2) % 3];
-      const double angle = geometry::angle_deg(mesh.vertices[o], mesh.vertices[a], mesh.vertices[b]);
+      const double angle = cache.angle(mesh.vertices[o], mesh.vertices[a], mesh.vertices[b]);
       any_corner = true;
       min_angle = std::min(min_angle, angle);
       max_angle = std::max(max_angle, angle);

@@ -1,11 +1,27 @@
 #include "quadtree/quadtree.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <deque>
 #include <string>
 
 namespace nicemesh::quadtree {
+
+namespace {
+
+// Child index (0 ll, 1 lr, 2 ur, 3 ul) from the x and y bits.
+inline std::uint32_t quadrant(std::uint64_t di, std::uint64_t dj) {
+  return dj != 0 ? (di != 0 ? 2u : 3u) : (di != 0 ? 1u : 0u);
+}
+
+// Is k a key of a cell inside the root?
+inline bool in_root(const CellKey& k) {
+  if (k.level >= 63) return false;
+  const std::uint64_t n = std::uint64_t{1} << k.level;
+  return k.i < n && k.j < n;
+}
+
+}  // namespace
 
 Quadtree::Quadtree(Point lo, Point hi) {
   const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
@@ -33,31 +49,8 @@ Quadtree::Quadtree(Point lo, Point hi) {
   max_level_ = static_cast<std::uint32_t>(std::clamp(limit, 0, 60));
   level_size_.resize(max_level_ + 2);
   for (std::uint32_t l = 0; l < level_size_.size(); ++l) level_size_[l] = std::ldexp(s, -static_cast<int>(l));
-  insert(CellKey{0, 0, 0}, true);
-}
-
-void Quadtree::insert(const CellKey& k, bool leaf) {
-  index_.emplace(k, static_cast<std::uint32_t>(cells_.size()));
-  cells_.push_back(Cell{k, leaf});
-}
-
-Point Quadtree::lower_left(const CellKey& k) const {
-  const double g = level_size_[k.level];
-  return {origin_.x + static_cast<double>(k.i) * g, origin_.y + static_cast<double>(k.j) * g};
-}
-
-Point Quadtree::corner(const CellKey& k, int c) const {
-  const double g = level_size_[k.level];
-  Point p = lower_left(k);
-  if (c == 1 || c == 2) p.x += g;
-  if (c == 2 || c == 3) p.y += g;
-  return p;
-}
-
-Point Quadtree::centre(const CellKey& k) const {
-  const double h = level_size_[k.level + 1];
-  Point p = lower_left(k);
-  return {p.x + h, p.y + h};
+  cells_.push_back(Cell{CellKey{0, 0, 0}, true, 0});
+  parent_.push_back(0);
 }
 
 Point Quadtree::side_midpoint(const CellKey& k, int side) const {
@@ -72,7 +65,10 @@ Point Quadtree::side_midpoint(const CellKey& k, int side) const {
 }
 
 std::vector<std::uint32_t> Quadtree::leaves() const {
+  std::size_t count = 0;
+  for (const Cell& cell : cells_) count += cell.leaf ? 1 : 0;
   std::vector<std::uint32_t> out;
+  out.reserve(count);
   for (std::uint32_t c = 0; c < cells_.size(); ++c)
     if (cells_[c].leaf) out.push_back(c);
   return out;
@@ -87,34 +83,76 @@ std::array<std::uint32_t, 4> Quadtree::split(std::uint32_t c) {
                            "): features too small relative to the coordinate magnitude",
                        p);
   }
+  const auto first = static_cast<std::uint32_t>(cells_.size());
   cells_[c].leaf = false;
-  std::array<std::uint32_t, 4> kids{};
-  const CellKey child[4] = {{2 * k.i, 2 * k.j, k.level + 1},
-                            {2 * k.i + 1, 2 * k.j, k.level + 1},
-                            {2 * k.i + 1, 2 * k.j + 1, k.level + 1},
-                            {2 * k.i, 2 * k.j + 1, k.level + 1}};
-  for (int q = 0; q < 4; ++q) {
-    kids[q] = static_cast<std::uint32_t>(cells_.size());
-    insert(child[q], true);
-  }
+  cells_[c].first_child = first;
+  const std::uint32_t l = k.level + 1;
+  cells_.push_back(Cell{CellKey{2 * k.i, 2 * k.j, l}, true, 0});
+  cells_.push_back(Cell{CellKey{2 * k.i + 1, 2 * k.j, l}, true, 0});
+  cells_.push_back(Cell{CellKey{2 * k.i + 1, 2 * k.j + 1, l}, true, 0});
+  cells_.push_back(Cell{CellKey{2 * k.i, 2 * k.j + 1, l}, true, 0});
+  parent_.insert(parent_.end(), 4, c);
+  const std::array<std::uint32_t, 4> kids{first, first + 1, first + 2, first + 3};
   if (on_split) on_split(c, kids);
   return kids;
 }
 
-std::int64_t Quadtree::find(const CellKey& k) const {
-  auto it = index_.find(k);
-  if (it == index_.end()) return -1;
-  return it->second;
+std::uint32_t Quadtree::locate(std::uint32_t from, const CellKey& k) const {
+  std::uint32_t a = from;
+  // Up to the nearest ancestor-or-self of k (the root is one).
+  for (;;) {
+    const CellKey& ka = cells_[a].key;
+    if (ka.level <= k.level) {
+      const std::uint32_t d = k.level - ka.level;
+      if ((k.i >> d) == ka.i && (k.j >> d) == ka.j) break;
+    }
+    a = parent_[a];
+  }
+  // Down along k's bits while the cell is split.
+  for (;;) {
+    const Cell& cell = cells_[a];
+    if (cell.leaf || cell.key.level >= k.level) return a;
+    const std::uint32_t d = k.level - cell.key.level - 1;
+    a = cell.first_child + quadrant((k.i >> d) & 1, (k.j >> d) & 1);
+  }
 }
 
-std::int64_t Quadtree::find_containing(const CellKey& k) const {
-  CellKey a = k;
-  for (;;) {
-    auto it = index_.find(a);
-    if (it != index_.end()) return cells_[it->second].leaf ? static_cast<std::int64_t>(it->second) : -1;
-    if (a.level == 0) return -1;
-    a = CellKey{a.i >> 1, a.j >> 1, a.level - 1};
+std::uint32_t Quadtree::locate_same_level(std::uint32_t from, const CellKey& k) const {
+  // k is at from's level: their common ancestor is as many levels up as the
+  // highest bit in which the coordinates differ.
+  const CellKey& kf = cells_[from].key;
+  const int up = std::bit_width((kf.i ^ k.i) | (kf.j ^ k.j));
+  std::uint32_t a = from;
+  for (int u = 0; u < up; ++u) a = parent_[a];
+  for (int d = up - 1; d >= 0; --d) {
+    const Cell& cell = cells_[a];
+    if (cell.leaf) return a;
+    a = cell.first_child + quadrant((k.i >> d) & 1, (k.j >> d) & 1);
   }
+  return a;
+}
+
+std::uint32_t Quadtree::leaf_at_corner(std::uint32_t near, const CellKey& k) const {
+  std::uint32_t a = cells_[near].key.level == k.level ? locate_same_level(near, k) : locate(near, k);
+  // k itself split: its lower-left descendants all start at that corner.
+  while (!cells_[a].leaf) a = cells_[a].first_child;
+  return a;
+}
+
+std::int64_t Quadtree::find(const CellKey& k) const {
+  if (!in_root(k)) return -1;
+  const std::uint32_t a = locate(0, k);
+  return cells_[a].key.level == k.level ? static_cast<std::int64_t>(a) : -1;
+}
+
+std::int64_t Quadtree::find_containing(const CellKey& k) const { return find_containing_from(0, k); }
+
+std::int64_t Quadtree::find_containing_from(std::uint32_t near, const CellKey& k) const {
+  if (!in_root(k)) return -1;
+  // The deepest existing cell on k's path: a leaf at k's level or above, or
+  // k itself split further.
+  const std::uint32_t a = locate(near, k);
+  return cells_[a].leaf ? static_cast<std::int64_t>(a) : -1;
 }
 
 namespace {
@@ -143,64 +181,55 @@ bool across(const CellKey& k, int side, CellKey& out) {
 }
 }  // namespace
 
+void Quadtree::collect_side_leaves(std::uint32_t q, int side, std::vector<std::uint32_t>& out) const {
+  const Cell& cell = cells_[q];
+  if (cell.leaf) {
+    out.push_back(q);
+    return;
+  }
+  // The two children of q that touch our side (q's opposite side), in CCW
+  // order of our cell's boundary (bottom: left to right, right: bottom to
+  // top, top: right to left, left: top to bottom).
+  const std::uint32_t f = cell.first_child;
+  switch (side) {
+    case kBottom: collect_side_leaves(f + 3, side, out); collect_side_leaves(f + 2, side, out); break;
+    case kRight: collect_side_leaves(f + 0, side, out); collect_side_leaves(f + 3, side, out); break;
+    case kTop: collect_side_leaves(f + 1, side, out); collect_side_leaves(f + 0, side, out); break;
+    default: collect_side_leaves(f + 2, side, out); collect_side_leaves(f + 1, side, out); break;
+  }
+}
+
 void Quadtree::side_neighbours(std::uint32_t c, int side, std::vector<std::uint32_t>& out) const {
   out.clear();
   CellKey nk;
   if (!across(cells_[c].key, side, nk)) return;
-  const std::int64_t same = find_containing(nk);
-  if (same >= 0) {
-    out.push_back(static_cast<std::uint32_t>(same));
+  const std::uint32_t a = locate_same_level(c, nk);
+  if (cells_[a].leaf) {
+    out.push_back(a);  // same size or larger
     return;
   }
-  // Subdivided: collect the leaves of nk adjacent to our side, in CCW order
-  // of our side (bottom: left to right, right: bottom to top, ...).
-  std::vector<CellKey> stack{nk};
-  std::vector<std::uint32_t> found;
-  while (!stack.empty()) {
-    CellKey q = stack.back();
-    stack.pop_back();
-    auto it = index_.find(q);
-    if (it == index_.end()) continue;
-    if (cells_[it->second].leaf) {
-      found.push_back(it->second);
-      continue;
-    }
-    const CellKey kids[4] = {{2 * q.i, 2 * q.j, q.level + 1},
-                             {2 * q.i + 1, 2 * q.j, q.level + 1},
-                             {2 * q.i + 1, 2 * q.j + 1, q.level + 1},
-                             {2 * q.i, 2 * q.j + 1, q.level + 1}};
-    // The two children of q that touch our side (which is q's opposite side).
-    switch (side) {
-      case kBottom: stack.push_back(kids[3]); stack.push_back(kids[2]); break;   // q's top
-      case kRight: stack.push_back(kids[0]); stack.push_back(kids[3]); break;    // q's left
-      case kTop: stack.push_back(kids[0]); stack.push_back(kids[1]); break;      // q's bottom
-      default: stack.push_back(kids[1]); stack.push_back(kids[2]); break;        // q's right
-    }
-  }
-  // Sort along the side, CCW order of our cell's boundary.
-  auto pos = [&](std::uint32_t l) {
-    const Point p = lower_left(cells_[l].key);
-    return (side == kBottom || side == kTop) ? p.x : p.y;
-  };
-  std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return (side == kBottom || side == kRight) ? pos(a) < pos(b) : pos(a) > pos(b);
-  });
-  out = std::move(found);
+  collect_side_leaves(a, side, out);  // subdivided: its leaves along our side
 }
 
 void Quadtree::balance() {
-  // Only cells made since the last balance can break it.
-  std::deque<std::uint32_t> queue;
+  // Only cells made since the last balance can break it. FIFO order (a
+  // vector with a read position).
+  std::vector<std::uint32_t> queue;
   for (std::uint32_t c = balanced_upto_; c < cells_.size(); ++c)
     if (cells_[c].leaf) queue.push_back(c);
-  while (!queue.empty()) {
-    const std::uint32_t c = queue.front();
-    queue.pop_front();
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::uint32_t c = queue[head];
     if (!cells_[c].leaf) continue;
     const CellKey k = cells_[c].key;
     if (k.level < 2) continue;
     // Every cell of level k.level-1 around the parent must exist (be a leaf
-    // or subdivided): look at the 8 neighbours of the parent.
+    // or subdivided): look at the 8 neighbours of the parent. Once that
+    // holds for one child it holds for its siblings too (cells are never
+    // removed), so each parent is looked at once.
+    const std::uint32_t parent_cell = parent_[c];
+    if (parent_cell >= neighbourhood_done_.size()) neighbourhood_done_.resize(cells_.size(), 0);
+    if (neighbourhood_done_[parent_cell]) continue;
+    neighbourhood_done_[parent_cell] = 1;
     const CellKey parent{k.i >> 1, k.j >> 1, k.level - 1};
     const std::int64_t n = std::int64_t{1} << parent.level;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -211,12 +240,13 @@ void Quadtree::balance() {
         if (ni < 0 || nj < 0 || ni >= n || nj >= n) continue;
         CellKey nk{static_cast<std::uint64_t>(ni), static_cast<std::uint64_t>(nj), parent.level};
         // Split coarser leaves down to nk's level.
+        std::uint32_t leaf = locate_same_level(parent_cell, nk);
         for (;;) {
-          std::int64_t leaf = find_containing(nk);
-          if (leaf < 0) break;                       // exists at nk's level or finer
-          if (cells_[leaf].key.level >= nk.level) break;
-          auto kids = split(static_cast<std::uint32_t>(leaf));
-          for (auto kid : kids) queue.push_back(kid);
+          // Exists at nk's level (leaf or split): done.
+          if (!cells_[leaf].leaf || cells_[leaf].key.level >= nk.level) break;
+          const auto kids = split(leaf);
+          queue.insert(queue.end(), kids.begin(), kids.end());
+          leaf = locate(leaf, nk);
         }
       }
     }
@@ -231,12 +261,15 @@ void Quadtree::refine_region(std::uint32_t level, std::int64_t i0, std::int64_t 
   j0 = std::max<std::int64_t>(j0, 0);
   i1 = std::min<std::int64_t>(i1, n - 1);
   j1 = std::min<std::int64_t>(j1, n - 1);
+  std::uint32_t near = 0;
   for (std::int64_t j = j0; j <= j1; ++j) {
     for (std::int64_t i = i0; i <= i1; ++i) {
       CellKey k{static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), level};
       for (;;) {
-        std::int64_t leaf = find_containing(k);
-        if (leaf < 0 || cells_[leaf].key.level >= level) break;
+        const std::int64_t leaf = find_containing_from(near, k);
+        if (leaf < 0) break;
+        near = static_cast<std::uint32_t>(leaf);
+        if (cells_[leaf].key.level >= level) break;
         auto kids = split(static_cast<std::uint32_t>(leaf));
         if (created) created->insert(created->end(), kids.begin(), kids.end());
       }

@@ -6,6 +6,12 @@
 // built; too deep a refinement for the coordinate magnitude is an error, not
 // a silent rounding). What a cell means for the domain (inside, band, ...) is
 // decided elsewhere (regions/).
+//
+// Storage is a pointer tree in one array: the four children of a cell are
+// made together and stored consecutively (first_child .. first_child + 3, in
+// the order ll, lr, ur, ul), and every cell knows its parent. Lookups by key
+// walk the tree (from the root, or from a nearby cell for neighbours), so no
+// hash map is needed and memory per cell is a few words.
 #pragma once
 
 #include <nicemesh/nicemesh.hpp>
@@ -13,7 +19,6 @@
 #include <array>
 #include <cstdint>
 #include <functional>
-#include <unordered_map>
 #include <vector>
 
 namespace nicemesh::quadtree {
@@ -44,6 +49,9 @@ enum Side : int { kBottom = 0, kRight = 1, kTop = 2, kLeft = 3 };
 struct Cell {
   CellKey key;
   bool leaf = true;
+  // Index of the first of the four children (ll, lr, ur, ul follow it);
+  // meaningful only when !leaf. (Fits in the padding after `leaf`.)
+  std::uint32_t first_child = 0;
 };
 
 class Quadtree {
@@ -60,10 +68,23 @@ class Quadtree {
 
   double cell_size(std::uint32_t level) const { return level_size_[level]; }
   double size(const CellKey& k) const { return level_size_[k.level]; }
-  // Exact corner coordinates.
-  Point lower_left(const CellKey& k) const;
-  Point corner(const CellKey& k, int c) const;  // 0 ll, 1 lr, 2 ur, 3 ul (CCW)
-  Point centre(const CellKey& k) const;
+  // Exact corner coordinates. (Inline: called millions of times.)
+  Point lower_left(const CellKey& k) const {
+    const double g = level_size_[k.level];
+    return {origin_.x + static_cast<double>(k.i) * g, origin_.y + static_cast<double>(k.j) * g};
+  }
+  Point corner(const CellKey& k, int c) const {  // 0 ll, 1 lr, 2 ur, 3 ul (CCW)
+    const double g = level_size_[k.level];
+    Point p = lower_left(k);
+    if (c == 1 || c == 2) p.x += g;
+    if (c == 2 || c == 3) p.y += g;
+    return p;
+  }
+  Point centre(const CellKey& k) const {
+    const double h = level_size_[k.level + 1];
+    const Point p = lower_left(k);
+    return {p.x + h, p.y + h};
+  }
   Point side_midpoint(const CellKey& k, int side) const;
 
   // Leaves, by index; indices of split cells are reused by nobody (they are
@@ -71,16 +92,27 @@ class Quadtree {
   const std::vector<Cell>& cells() const { return cells_; }
   std::vector<std::uint32_t> leaves() const;
   bool is_leaf(std::uint32_t c) const { return cells_[c].leaf; }
+  // Parent cell index, -1 for the root.
+  std::int64_t parent(std::uint32_t c) const { return c == 0 ? -1 : static_cast<std::int64_t>(parent_[c]); }
+  // Child q (0 ll, 1 lr, 2 ur, 3 ul) of a split cell.
+  std::uint32_t child(std::uint32_t c, int q) const { return cells_[c].first_child + static_cast<std::uint32_t>(q); }
 
   // Splits a leaf into four children (returned in order ll, lr, ur, ul).
   // Throws MeshingError if the children would not have exact coordinates.
   std::array<std::uint32_t, 4> split(std::uint32_t c);
 
-  // The leaf at exactly this key, or -1.
+  // The cell at exactly this key (a leaf or a split cell), or -1.
   std::int64_t find(const CellKey& k) const;
   // The leaf containing the cell k (k itself or an ancestor), or -1 if k is
   // subdivided further (its leaves are smaller) or outside the root.
   std::int64_t find_containing(const CellKey& k) const;
+  // The same, starting the search at cell `near` (any cell; the closer to k
+  // in the tree, the faster).
+  std::int64_t find_containing_from(std::uint32_t near, const CellKey& k) const;
+
+  // The leaf whose half-open square [x, x+g) x [y, y+g) contains the lower
+  // left corner of cell k (k inside the root), searching from cell `near`.
+  std::uint32_t leaf_at_corner(std::uint32_t near, const CellKey& k) const;
 
   // Leaves that share a side (portion of positive length) with leaf c, on
   // the given side. One leaf (same size or larger) or two smaller ones after
@@ -100,14 +132,22 @@ class Quadtree {
   std::function<void(std::uint32_t, const std::array<std::uint32_t, 4>&)> on_split;
 
  private:
-  void insert(const CellKey& k, bool leaf);
+  // Deepest existing cell that is k or an ancestor of k, searching from
+  // `from` (walks up to a common ancestor, then down).
+  std::uint32_t locate(std::uint32_t from, const CellKey& k) const;
+  // The same for k at from's level (inside the root).
+  std::uint32_t locate_same_level(std::uint32_t from, const CellKey& k) const;
+  void collect_side_leaves(std::uint32_t q, int side, std::vector<std::uint32_t>& out) const;
+
   Point origin_;
   double root_size_ = 1;
   std::uint32_t max_level_ = 0;
   std::vector<double> level_size_;
   std::vector<Cell> cells_;
+  std::vector<std::uint32_t> parent_;
   std::uint32_t balanced_upto_ = 0;
-  std::unordered_map<CellKey, std::uint32_t, CellKeyHash> index_;
+  // Per cell: balance() has made the 8 neighbours of this (split) cell.
+  std::vector<std::uint8_t> neighbourhood_done_;
 };
 
 }  // namespace nicemesh::quadtree

@@ -12,55 +12,50 @@ using detail::squared_distance_to_segment;
 
 FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& options)
     : boundary_(boundary), options_(options), tree(boundary.lo, boundary.hi) {
-  edges_.emplace_back(boundary_.edges.size());
-  for (std::uint32_t e = 0; e < boundary_.edges.size(); ++e) edges_[0][e] = e;
-  verts_.emplace_back(boundary_.vertices.size());
-  for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) verts_[0][v] = v;
-  parent_.push_back(-1);
+  Features root;
+  root.edges = static_cast<std::uint32_t>(boundary_.edges.size());
+  root.verts = static_cast<std::uint32_t>(boundary_.vertices.size());
+  features_.push_back(root);
+  for (std::uint32_t e = 0; e < root.edges; ++e) pool_.push_back(e);
+  for (std::uint32_t v = 0; v < root.verts; ++v) pool_.push_back(v);
   status_.push_back(CentreStatus::unknown);
   tree.on_split = [this](std::uint32_t p, const std::array<std::uint32_t, 4>& kids) { on_split(p, kids); };
 }
 
-Point FeatureTree::grown_lo(const CellKey& k) const {
-  const Point p = tree.lower_left(k);
-  const double r = options_.reach * tree.size(k);
-  return {p.x - r, p.y - r};
-}
-
-Point FeatureTree::grown_hi(const CellKey& k) const {
-  const Point p = tree.lower_left(k);
-  const double g = tree.size(k), r = options_.reach * g;
-  return {p.x + g + r, p.y + g + r};
-}
-
 void FeatureTree::on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids) {
   const std::size_t need = tree.cells().size();
-  edges_.resize(need);
-  verts_.resize(need);
-  parent_.resize(need, -1);
+  features_.resize(need);
   status_.resize(need, CentreStatus::unknown);
+  const Features pf = features_[parent];
   for (std::uint32_t kid : kids) {
-    parent_[kid] = parent;
     const CellKey& k = tree.cells()[kid].key;
     const Point lo = grown_lo(k), hi = grown_hi(k);
-    auto& el = edges_[kid];
-    for (std::uint32_t e : edges_[parent]) {
+    Features f;
+    f.begin = static_cast<std::uint32_t>(pool_.size());
+    // Indices, not iterators: push_back may move the pool.
+    for (std::uint32_t x = 0; x < pf.edges; ++x) {
+      const std::uint32_t e = pool_[pf.begin + x];
       const auto& ed = boundary_.edges[e];
       if (squared_distance_segment_box(boundary_.vertices[ed.a], boundary_.vertices[ed.b], lo, hi) == 0)
-        el.push_back(e);
+        pool_.push_back(e);
     }
-    auto& vl = verts_[kid];
-    for (std::uint32_t v : verts_[parent]) {
+    f.edges = static_cast<std::uint32_t>(pool_.size() - f.begin);
+    for (std::uint32_t x = 0; x < pf.verts; ++x) {
+      const std::uint32_t v = pool_[pf.begin + pf.edges + x];
       const Point& p = boundary_.vertices[v];
-      if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y) vl.push_back(v);
+      if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y) pool_.push_back(v);
     }
+    f.verts = static_cast<std::uint32_t>(pool_.size() - f.begin - f.edges);
+    if (pool_.size() > std::numeric_limits<std::uint32_t>::max())
+      throw MeshingError("quadtree feature lists exceed 2^32 entries", tree.centre(k));
+    features_[kid] = f;
   }
 }
 
 bool FeatureTree::wants_split(std::uint32_t c) {
-  const auto& el = edges_[c];
+  const auto el = edges_near(c);
   const CellKey& k = tree.cells()[c].key;
-  if (verts_[c].size() >= 2) return true;
+  if (features_[c].verts >= 2) return true;
   if (el.size() >= 4) return true;
   if (el.size() == 3) {
     const bool triangle = boundary_.edges_adjacent(el[0], el[1]) && boundary_.edges_adjacent(el[1], el[2]) &&
@@ -118,12 +113,13 @@ CentreStatus FeatureTree::decide(const Point& p, std::uint32_t e) const {
 CentreStatus FeatureTree::point_status(const Point& p, std::uint32_t cell) {
   std::int64_t c = cell;
   while (c >= 0) {
-    const auto& el = edges_[c];
+    const auto el = edges_near(static_cast<std::uint32_t>(c));
     const CellKey& k = tree.cells()[c].key;
     const double g = tree.size(k);
     // The grown cell contains the disc of radius reach*g around any point of
     // the cell: an edge that near is in the list.
-    const double radius = parent_[c] < 0 ? std::numeric_limits<double>::infinity() : options_.reach * g;
+    const std::int64_t up = tree.parent(static_cast<std::uint32_t>(c));
+    const double radius = up < 0 ? std::numeric_limits<double>::infinity() : options_.reach * g;
     double best = radius * radius;
     std::int64_t best_e = -1;
     for (std::uint32_t e : el) {
@@ -135,11 +131,14 @@ CentreStatus FeatureTree::point_status(const Point& p, std::uint32_t cell) {
       }
     }
     if (best_e >= 0) return decide(p, static_cast<std::uint32_t>(best_e));
-    if (parent_[c] < 0) return CentreStatus::outside;  // no boundary at all
-    // No feature within reach: p has the status of any point of the grown
-    // cell, in particular the parent's centre... which is itself decided the
-    // same way. Walk up (the parent's lists are supersets).
-    c = parent_[c];
+    if (up < 0) return CentreStatus::outside;  // no boundary at all
+    // No feature within reach: p has the status of every point of the disc
+    // of radius reach*g around it. The parent's centre is a corner of this
+    // cell, within g*sqrt(2) of p, so for reach >= sqrt(2) it is in that
+    // disc: take its status, which is cached (each cell's is computed once).
+    if (options_.reach * options_.reach >= 2) return centre_status(static_cast<std::uint32_t>(up));
+    // A smaller reach: decide p itself with the parent's lists (supersets).
+    c = up;
   }
   return CentreStatus::outside;
 }
@@ -158,7 +157,7 @@ double FeatureTree::distance_to_boundary(std::uint32_t c) const {
   const Point hi{lo.x + g, lo.y + g};
   double best = options_.reach * g;
   best *= best;
-  for (std::uint32_t e : edges_[c]) {
+  for (std::uint32_t e : edges_near(c)) {
     const auto& ed = boundary_.edges[e];
     best = std::min(best,
                     squared_distance_segment_box(boundary_.vertices[ed.a], boundary_.vertices[ed.b], lo, hi));
@@ -173,9 +172,7 @@ std::uint32_t FeatureTree::leaf_containing(const Point& p) const {
     const Point mid = tree.centre(k);
     const std::uint64_t di = p.x >= mid.x ? 1 : 0, dj = p.y >= mid.y ? 1 : 0;
     k = CellKey{2 * k.i + di, 2 * k.j + dj, k.level + 1};
-    const std::int64_t f = tree.find(k);
-    if (f < 0) break;
-    c = static_cast<std::uint32_t>(f);
+    c = tree.child(c, dj != 0 ? (di != 0 ? 2 : 3) : (di != 0 ? 1 : 0));
   }
   return c;
 }

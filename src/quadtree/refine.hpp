@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace nicemesh::quadtree {
@@ -41,8 +42,16 @@ class FeatureTree {
 
   const Quadtree& quadtree() const { return tree; }
   Quadtree& quadtree() { return tree; }
-  const std::vector<std::uint32_t>& edges_near(std::uint32_t cell) const { return edges_[cell]; }
-  const std::vector<std::uint32_t>& vertices_near(std::uint32_t cell) const { return verts_[cell]; }
+  // Feature lists of a cell (ranges of one pooled array; valid until the
+  // next split).
+  std::span<const std::uint32_t> edges_near(std::uint32_t cell) const {
+    const Features& f = features_[cell];
+    return {pool_.data() + f.begin, f.edges};
+  }
+  std::span<const std::uint32_t> vertices_near(std::uint32_t cell) const {
+    const Features& f = features_[cell];
+    return {pool_.data() + f.begin + f.edges, f.verts};
+  }
   const detail::Boundary& boundary() const { return boundary_; }
   const RefineOptions& options() const { return options_; }
 
@@ -62,16 +71,32 @@ class FeatureTree {
   bool wants_split(std::uint32_t cell);
   void on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids);
   CentreStatus decide(const Point& p, std::uint32_t edge) const;
-  Point grown_lo(const CellKey& k) const;
-  Point grown_hi(const CellKey& k) const;
+  // The cell grown by reach * g on every side.
+  Point grown_lo(const CellKey& k) const {
+    const Point p = tree.lower_left(k);
+    const double r = options_.reach * tree.size(k);
+    return {p.x - r, p.y - r};
+  }
+  Point grown_hi(const CellKey& k) const {
+    const Point p = tree.lower_left(k);
+    const double g = tree.size(k), r = options_.reach * g;
+    return {p.x + g + r, p.y + g + r};
+  }
   bool refine_vertex_blocks();
 
   const detail::Boundary& boundary_;
   RefineOptions options_;
   Quadtree tree;
-  std::vector<std::vector<std::uint32_t>> edges_;   // per cell index
-  std::vector<std::vector<std::uint32_t>> verts_;   // per cell index
-  std::vector<std::int64_t> parent_;
+  // Per cell index: its edge list then its vertex list, consecutive in
+  // pool_ (cells far from the boundary have empty lists and cost no pool
+  // entries).
+  struct Features {
+    std::uint32_t begin = 0;
+    std::uint32_t edges = 0;
+    std::uint32_t verts = 0;
+  };
+  std::vector<Features> features_;
+  std::vector<std::uint32_t> pool_;
   std::vector<CentreStatus> status_;
   std::uint32_t refined_upto_ = 0;
 };
