@@ -100,6 +100,9 @@ Result mesh(const Domain& domain, const Options& options) {
   const detail::Boundary boundary(vd);
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
+  // A 7 x 7 uniform block at every vertex: the vertex regions of rect_band
+  // (up to 2 cells from the vertex) then never meet a change of cell size.
+  ro.vertex_block = 3;
   quadtree::FeatureTree tree(boundary, ro);
   tree.refine();
   clock.lap("quadtree");

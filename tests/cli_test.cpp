@@ -424,11 +424,10 @@ TEST_F(CliTest, CheckAcceptsTheMeshItWroteAndRejectsACorruptedOne) {
   EXPECT_NE(missing.err.find("nothing.node"), std::string::npos) << missing.err;
 }
 
-// Every rectilinear CG:SHOP instance either meshes with the guarantees
-// (checker ok, every angle >= 25 degrees) or is refused with exit 1 and
-// nothing written (G6). Which ones mesh today is listed in the README; those
-// are regression cases that must keep meshing.
-TEST_F(CliTest, CgshopOrthogonalInstancesMeshOrFailCleanly) {
+// Every rectilinear CG:SHOP instance meshes with the guarantees (checker ok,
+// every angle in [25, 90] degrees). Should one fail, it must fail cleanly:
+// exit 1, nothing written (G6).
+TEST_F(CliTest, CgshopOrthogonalInstancesMeshNicely) {
   const fs::path root = fs::path(NICEMESH_SOURCE_DIR) / "../shared/data/cgshop2025";
   if (!fs::exists(root)) GTEST_SKIP() << "shared data not found at " << root;
   std::vector<fs::path> instances;
@@ -459,11 +458,7 @@ TEST_F(CliTest, CgshopOrthogonalInstancesMeshOrFailCleanly) {
       EXPECT_NE(meshed.err.find("meshing failed"), std::string::npos) << meshed.err;
       EXPECT_TRUE(fs::is_empty(out)) << instance << ": a failed run left files behind";
     }
-    // Regression cases: these mesh today.
-    if (stem == "cgshop2025_examples_ortho_10_ff68423e.instance" || stem == "ortho_20_e2aff192.instance" ||
-        stem == "ortho_40_df58ce3b.instance") {
-      EXPECT_EQ(meshed.exit_status, 0) << "regression: " << meshed.err;
-    }
+    EXPECT_EQ(meshed.exit_status, 0) << instance << ": " << meshed.err;
   }
   std::printf("rectilinear CG:SHOP instances meshed: %d of %zu\n", meshed_count, instances.size());
 }

@@ -140,11 +140,6 @@ struct Case {
   std::uint64_t seed;
 };
 
-// Names the case in gtest's output instead of a byte dump.
-void PrintTo(const Case& c, std::ostream* os) {
-  *os << nicemesh::testgen::family_name(c.family) << " seed " << c.seed;
-}
-
 std::vector<Case> fixed_cases() {
   std::vector<Case> cases;
   for (Family f : nicemesh::testgen::all_families())
@@ -152,28 +147,11 @@ std::vector<Case> fixed_cases() {
   return cases;
 }
 
-class RectilinearProperty : public ::testing::TestWithParam<Case> {};
-
-// The goal: every generated domain meshes with the guarantees. Not met yet
-// (README, "What works today"); run with --gtest_also_run_disabled_tests.
-TEST_P(RectilinearProperty, DISABLED_MeshesNicely) {
-  const Case c = GetParam();
-  const GeneratedDomain g = nicemesh::testgen::generate(c.family, c.seed);
-  const Outcome o = run_one(g);
-  if (o.ok) {
-    std::error_code ec;
-    fs::remove(failure_file(g), ec);  // a stale reproducer from an earlier run
-    return;
-  }
-  ADD_FAILURE() << report_failure(g, o);
-}
-
-// What holds today on the fixed seeds, checked in CI: every domain either
-// meshes with the guarantees (checker ok, angles in [25, 90]) or is refused
-// with a MeshingError -- never a bad mesh, a crash or another exception --
-// and the number that mesh does not fall below today's count.
-TEST(RectilinearPropertySuite, EveryDomainMeshesNicelyOrIsRefused) {
-  constexpr std::size_t kMeshedToday = 51;
+// Every fixed-seed domain meshes with the guarantees (checker ok, angles in
+// [25, 90]). A refusal (MeshingError) fails the test too, with the
+// reproducer written to property-failures/; a bad mesh, a crash or another
+// exception never passes.
+TEST(RectilinearPropertySuite, EveryDomainMeshesNicely) {
   std::map<std::string, std::array<std::size_t, 2>> tally;  // meshed, refused
   std::size_t meshed = 0;
   for (const Case& c : fixed_cases()) {
@@ -185,23 +163,14 @@ TEST(RectilinearPropertySuite, EveryDomainMeshesNicelyOrIsRefused) {
       ++meshed;
       continue;
     }
-    if (o.refused) {
-      ++t[1];
-      continue;
-    }
+    if (o.refused) ++t[1];
     ADD_FAILURE() << report_failure(g, o);
   }
   for (const auto& [family, t] : tally)
     std::printf("%-10s meshed %zu, refused %zu\n", family.c_str(), t[0], t[1]);
   std::printf("meshed %zu of %zu\n", meshed, fixed_cases().size());
-  EXPECT_GE(meshed, kMeshedToday) << "fewer fixed-seed domains mesh than before";
+  EXPECT_EQ(meshed, fixed_cases().size());
 }
-
-INSTANTIATE_TEST_SUITE_P(FixedSeeds, RectilinearProperty, ::testing::ValuesIn(fixed_cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(nicemesh::testgen::family_name(info.param.family)) + "_seed" +
-                                  std::to_string(info.param.seed);
-                         });
 
 // --- the generator itself ----------------------------------------------------
 

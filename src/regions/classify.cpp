@@ -54,8 +54,6 @@ class Classifier {
     return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
   }
   void classify_leaves();
-  bool uniform_bands(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
-                     const std::vector<int>& ring_loop);
   int side_away_from_boundary(std::uint32_t c) const;
   void stair_edges(std::vector<StairEdge>& out);
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges, std::vector<Point>& pinches);
@@ -71,7 +69,6 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint8_t> reflex_;
-  std::size_t uniform_start_leaves_ = 0;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
 };
@@ -284,10 +281,21 @@ bool Classifier::match(const std::vector<StairEdge>& edges, const std::vector<st
     }
     if (rs.size() == 1 && nloops > 1) {
       // Islands of interior cells inside the band: keep the longest
-      // staircase, demote the cells along the others.
+      // staircase. Where coarser band leaves cut an island off (the fine
+      // cells of a vertex block, say), split them so the island can join;
+      // otherwise demote the cells along the other staircases.
       auto ls = it->second;
       std::sort(ls.begin(), ls.end(),
                 [&](std::uint32_t a, std::uint32_t b) { return loops[a].size() > loops[b].size(); });
+      std::vector<std::uint32_t> coarse;
+      for (std::size_t q = 1; q < ls.size(); ++q)
+        for (std::uint32_t e : loops[ls[q]])
+          if (qt_.cells()[edges[e].band_leaf].key.level < qt_.cells()[edges[e].owner].key.level)
+            coarse.push_back(edges[e].band_leaf);
+      if (!coarse.empty()) {
+        to_split.insert(to_split.end(), coarse.begin(), coarse.end());
+        continue;
+      }
       for (std::size_t q = 1; q < ls.size(); ++q)
         for (std::uint32_t e : loops[ls[q]]) interior_[edges[e].owner] = 0;
       demoted = true;
@@ -298,57 +306,6 @@ bool Classifier::match(const std::vector<StairEdge>& edges, const std::vector<st
   for (std::uint32_t c : leaves_)
     if (band[c] && bad[uf.find(c)]) to_split.push_back(c);
   return !demoted && to_split.empty();
-}
-
-bool Classifier::uniform_bands(const std::vector<StairEdge>& edges,
-                               const std::vector<std::vector<std::uint32_t>>& loops,
-                               const std::vector<int>& ring_loop) {
-  const auto& boundary = ft_.boundary();
-  // Band leaves per ring: the band leaves beside the staircase, and every
-  // leaf that meets the ring.
-  std::vector<std::uint32_t> level(boundary.num_rings, 0);
-  std::vector<std::vector<std::uint32_t>> cells(boundary.num_rings);
-  for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
-    for (std::uint32_t e : loops[static_cast<std::size_t>(ring_loop[r])]) {
-      cells[r].push_back(edges[e].owner);
-      cells[r].push_back(edges[e].band_leaf);
-    }
-  }
-  for (std::uint32_t c : leaves_) {
-    if (interior_[c]) continue;
-    if (ft_.distance_to_boundary(c) > 0) continue;
-    for (std::uint32_t e : ft_.edges_near(c)) {
-      const auto& ed = boundary.edges[e];
-      const Point lo = qt_.lower_left(qt_.cells()[c].key);
-      const double g = qt_.size(qt_.cells()[c].key);
-      if (detail::squared_distance_segment_box(boundary.vertices[ed.a], boundary.vertices[ed.b], lo,
-                                               {lo.x + g, lo.y + g}) == 0)
-        cells[ed.ring].push_back(c);
-    }
-  }
-  std::vector<std::uint32_t> to_split;
-  for (std::uint32_t r = 0; r < boundary.num_rings; ++r) {
-    for (std::uint32_t c : cells[r]) level[r] = std::max(level[r], qt_.cells()[c].key.level);
-    for (std::uint32_t c : cells[r])
-      if (qt_.cells()[c].key.level < level[r]) to_split.push_back(c);
-  }
-  if (to_split.empty()) return false;
-  if (uniform_start_leaves_ == 0) uniform_start_leaves_ = leaves_.size();
-  if (leaves_.size() > 4 * uniform_start_leaves_ && leaves_.size() > 200000) {
-    // One size per band: a ring whose finest feature is far smaller than
-    // the ring makes the whole band that fine. Refuse instead of running
-    // for minutes (graded bands are future work, README "Limitations").
-    const Point where = qt_.centre(qt_.cells()[to_split[0]].key);
-    throw MeshingError("the boundary band would need more than " + std::to_string(leaves_.size()) +
-                           " cells: this ring's finest feature is too small relative to the ring for the "
-                           "uniform-band engine (graded bands are not supported yet); near (" +
-                           std::to_string(where.x) + ", " + std::to_string(where.y) + ")",
-                       where);
-  }
-  for (std::uint32_t c : to_split)
-    if (qt_.is_leaf(c)) ft_.split(c);
-  ft_.refine();
-  return true;
 }
 
 Classification Classifier::run() {
@@ -440,14 +397,6 @@ Classification Classifier::run() {
       ft_.refine();
       continue;
     }
-    // One cell size per band: every staircase cell and every band leaf of a
-    // ring has the ring's smallest such size. Size transitions then happen
-    // behind the staircase, among interior cells, where the square templates
-    // absorb them; a band of constant thickness has no shoulders (a change
-    // of thickness along an edge needs Steiner points inside the band, which
-    // the band program does not place). Costs: near the boundary the mesh is
-    // as fine as the ring's finest feature (README, limitations).
-    if (opt_.uniform_bands && uniform_bands(edges, loops, ring_loop)) continue;
     Classification result;
     result.interior = interior_;
     result.leaves = leaves_;

@@ -43,8 +43,6 @@ struct ClassifyOptions {
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
-  // Refine every band to one cell size (see classify.cpp).
-  bool uniform_bands = true;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a

@@ -5,10 +5,9 @@
 #include "geometry/triangle_quality.hpp"
 
 #include <algorithm>
-#ifdef NICEMESH_RECT_DEBUG
-#include <cstdio>
-#endif
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -46,6 +45,12 @@ void push(VertexRegion& r, const Point& p, bool optional, RegionSide side) {
   r.side.push_back(side);
 }
 
+void side_midpoint(VertexRegion& r, SideMidpoint m, const Point& p, RegionSide side) {
+  if (m == SideMidpoint::none) return;
+  (side == RegionSide::in_column ? r.in_mid : r.out_mid) = static_cast<std::int64_t>(r.region.boundary.size());
+  push(r, p, m == SideMidpoint::optional, side);
+}
+
 }  // namespace
 
 VertexRegion convex_vertex_rectangle(const VertexFrame& f) {
@@ -55,9 +60,9 @@ VertexRegion convex_vertex_rectangle(const VertexFrame& f) {
   push(r, f.v, false, RegionSide::out_edge);
   push(r, mid(f.v, a), true, RegionSide::out_edge);
   push(r, a, false, RegionSide::out_column);
-  if (f.out_column_takes_midpoint) push(r, mid(a, f.s), true, RegionSide::out_column);
+  side_midpoint(r, f.out_side, mid(a, f.s), RegionSide::out_column);
   push(r, f.s, false, RegionSide::in_column);
-  if (f.in_column_takes_midpoint) push(r, mid(f.s, b), true, RegionSide::in_column);
+  side_midpoint(r, f.in_side, mid(f.s, b), RegionSide::in_column);
   push(r, b, false, RegionSide::in_edge);
   push(r, mid(b, f.v), true, RegionSide::in_edge);
   r.region.interior_candidates = {mid(f.v, f.s)};
@@ -93,10 +98,10 @@ VertexRegion reflex_vertex_block(const VertexFrame& f, const std::vector<RegionV
     for (const Point& p : on_out) push(r, p, true, RegionSide::out_edge);
   }
   push(r, a, false, RegionSide::out_column);
-  if (f.out_column_takes_midpoint) push(r, mid(a, far_out), true, RegionSide::out_column);
+  side_midpoint(r, f.out_side, mid(a, far_out), RegionSide::out_column);
   for (std::size_t k = 0; k + 1 < stair.size(); ++k) push(r, stair[k].p, stair[k].optional, RegionSide::staircase);
   push(r, stair.back().p, false, RegionSide::in_column);
-  if (f.in_column_takes_midpoint) push(r, mid(far_in, d), true, RegionSide::in_column);
+  side_midpoint(r, f.in_side, mid(far_in, d), RegionSide::in_column);
   push(r, d, false, RegionSide::in_edge);
   {
     std::vector<Point> on_in = {mid(d, f.v), mid(d, mid(d, f.v)), mid(mid(d, f.v), f.v)};
@@ -147,10 +152,10 @@ VertexRegion straight_vertex_block(const VertexFrame& f, const std::vector<Regio
   push(r, f.v, false, RegionSide::out_edge);
   push(r, mid(f.v, a), true, RegionSide::out_edge);
   push(r, a, false, RegionSide::out_column);
-  if (f.out_column_takes_midpoint) push(r, mid(a, far_out), true, RegionSide::out_column);
+  side_midpoint(r, f.out_side, mid(a, far_out), RegionSide::out_column);
   for (std::size_t k = 0; k + 1 < stair.size(); ++k) push(r, stair[k].p, stair[k].optional, RegionSide::staircase);
   push(r, far_in, false, RegionSide::in_column);
-  if (f.in_column_takes_midpoint) push(r, mid(far_in, d), true, RegionSide::in_column);
+  side_midpoint(r, f.in_side, mid(far_in, d), RegionSide::in_column);
   const Point top_mid = mid(far_in, far_out);
   const Point foot = project(f.v, f.t_out, top_mid);
   r.region.interior_candidates = {mid(f.v, top_mid), mid(f.v, far_in), mid(f.v, far_out), mid(foot, top_mid),
@@ -160,7 +165,74 @@ VertexRegion straight_vertex_block(const VertexFrame& f, const std::vector<Regio
   return r;
 }
 
+VertexRegion transition_block(const Point& t, double base, const std::vector<RegionVertex>& stair,
+                              SideMidpoint left, SideMidpoint right) {
+  const Point n = left_normal(t);
+  auto s_of = [&](const Point& p) { return along(p, t); };
+  auto on_line = [&](double s) { return t.x != 0 ? Point{s * t.x, base * t.x} : Point{-base * t.y, s * t.y}; };
+  std::vector<Point> chain;  // the mandatory staircase points
+  for (const RegionVertex& v : stair)
+    if (!v.optional) chain.push_back(v.p);
+  const Point& top0 = chain.front();
+  const Point& top1 = chain.back();
+  const double s0 = s_of(top0), s1 = s_of(top1);
+  const Point b0 = on_line(s0), b1 = on_line(s1);
+  VertexRegion r;
+  push(r, b0, false, RegionSide::out_edge);
+  // Optional points on the ring line: feet of the staircase points and
+  // midpoints of the columns.
+  std::vector<double> feet;
+  for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
+    const double a = s_of(chain[c]), b = s_of(chain[c + 1]);
+    if (a == b) continue;
+    feet.push_back((a + b) / 2);
+    feet.push_back(a);
+  }
+  std::sort(feet.begin(), feet.end());
+  feet.erase(std::unique(feet.begin(), feet.end()), feet.end());
+  for (double s : feet)
+    if (s > s0 && s < s1) push(r, on_line(s), true, RegionSide::out_edge);
+  push(r, b1, false, RegionSide::out_column);
+  side_midpoint(r, right, mid(b1, top1), RegionSide::out_column);
+  for (std::size_t k = stair.size() - 1; k > 0; --k) push(r, stair[k].p, stair[k].optional, RegionSide::staircase);
+  push(r, top0, false, RegionSide::in_column);
+  side_midpoint(r, left, mid(top0, b0), RegionSide::in_column);
+  // Interior candidates: quarter points of every column at quarter depths
+  // and at the depths of the other columns.
+  // Heights are positions along n: those of the staircase points exactly
+  // (a point level with a staircase corner makes exact right angles).
+  std::vector<double> levels;
+  for (const Point& p : chain) levels.push_back(along(p, n));
+  auto& cand = r.region.interior_candidates;
+  for (std::size_t c = 0; c + 1 < chain.size(); ++c) {
+    const double a = s_of(chain[c]), b = s_of(chain[c + 1]), top = along(chain[c], n);
+    if (a == b) continue;
+    std::vector<double> us = {base + (top - base) / 4, (base + top) / 2, base + 3 * (top - base) / 4};
+    for (double e : levels)
+      if (std::fabs(e - base) < std::fabs(top - base)) {
+        us.push_back(e);
+        us.push_back((base + e) / 2);
+        us.push_back((e + top) / 2);
+      }
+    for (int k = 0; k <= 4; ++k)
+      for (double u : us) {
+        const double s = a + (b - a) * k / 4;
+        cand.push_back(t.x != 0 ? Point{s * t.x, u * t.x} : Point{-u * t.y, s * t.y});
+      }
+  }
+  r.out_end = b1;
+  r.in_end = b0;
+  return r;
+}
+
 namespace {
+
+// A point given by its position along the direction t and along t's left
+// normal (both exact: the coordinates are these or their negatives).
+Point world(const Point& t, double s, double u) {
+  if (t.x != 0) return {s * t.x, u * t.x};
+  return {-u * t.y, s * t.y};
+}
 
 class RectilinearBand {
  public:
@@ -170,49 +242,105 @@ class RectilinearBand {
   BandResult run();
 
  private:
+  enum class Kind : std::uint8_t { convex, reflex, straight };
+  // A region of a run: chain indices [first, last] under it.
+  struct Item {
+    std::size_t first = 0, last = 0;
+    std::size_t vertex = 0;  // ring vertex, or SIZE_MAX for a transition
+  };
+  // A run: the straight line of the ring between two turning vertices (its
+  // edges meet at straight vertices) and the staircase chain above it.
+  struct Run {
+    std::size_t a = 0, b = 0;        // turning vertices at its ends
+    Point t, n;                      // direction and left normal
+    double base = 0;                 // along(line, n)
+    std::vector<std::size_t> chain;  // mandatory staircase positions, corner(a) .. corner(b)
+    std::vector<Item> items;         // vertex regions (first and last: the end vertices) and transitions
+    // Per chain piece (k, k+1): a plain column? and the side midpoints the
+    // regions beside it asked for.
+    std::vector<std::uint8_t> plain, mid_left, mid_right;
+    // Per chain index: the midpoint of the side between two regions there
+    // (0 not decided yet, 1 used, 2 not used).
+    std::vector<std::uint8_t> side_mid;
+  };
+
   [[noreturn]] void fail(const std::string& what, const Point& where) const {
     throw MeshingError("boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + fmt(where),
                        where);
   }
+  const Point& P(std::size_t k) const { return stairs_.vertices[mandatory_[k % mandatory_.size()]].p; }
+  Point dir(std::size_t k) const { return unit_axis(P(k), P(k + 1)); }
+  double step(std::size_t k) const { return std::fabs(P(k + 1).x - P(k).x) + std::fabs(P(k + 1).y - P(k).y); }
+  double s_of(const Run& r, std::size_t c) const { return along(P(r.chain[c]), r.t); }
+  double d_of(const Run& r, std::size_t c) const { return along(P(r.chain[c]), r.n) - r.base; }
   void read_ring();
   void read_staircase();
   void match_corners();
-  void plan_edges();
-  void vertex_region(std::size_t i);
-  void columns(std::size_t i);
+  void plan_run(Run& r);
+  std::vector<RegionVertex> stair_between(const Point& from, const Point& to, const Point& where);
+  using Builder = std::function<VertexRegion(SideMidpoint, SideMidpoint)>;
+  void solve_region(const Builder& build, const Point& where, Run* in_run, std::int64_t left_k, Run* out_run,
+                    std::int64_t right_k, std::uint32_t in_edge, std::uint32_t out_edge, bool midpoints_last,
+                    bool probe = false);
+  void turning_region(std::size_t i, Run& in_run, Run& out_run);
+  void straight_region(Run& r, const Item& it);
+  void transition_region(Run& r, const Item& it, bool probe);
+  void plain_columns(Run& r);
   void emit(const std::array<Point, 3>& t);
   void use_stair_point(const Point& p, const Point& where);
-  // The staircase corner of a turning vertex.
-  const Point& corner(std::size_t i) const { return stairs_.vertices[mandatory_[corner_[i]]].p; }
-  // The staircase points between two points of it, in staircase order.
-  std::vector<RegionVertex> stair_between(const Point& from, const Point& to, const Point& where);
+  std::uint32_t edge_at(const Run& r, double s0, double s1) const;
+  // What a region may put on its side at chain index k of run r (its left
+  // side if `left`): the neighbour is a plain column or another region.
+  SideMidpoint offer(const Run& r, std::int64_t k, bool left) const {
+    const std::int64_t piece = left ? k - 1 : k;
+    if (piece < 0 || static_cast<std::size_t>(piece) >= r.plain.size()) return SideMidpoint::none;
+    if (r.plain[static_cast<std::size_t>(piece)])
+      return column_takes_midpoint(r, piece) ? SideMidpoint::optional : SideMidpoint::none;
+    const std::uint8_t st = r.side_mid[static_cast<std::size_t>(k)];
+    return st == 1 ? SideMidpoint::mandatory : st == 2 ? SideMidpoint::none : SideMidpoint::optional;
+  }
+  void record(Run& r, std::int64_t k, bool left, bool used) {
+    const std::int64_t piece = left ? k - 1 : k;
+    if (piece < 0 || static_cast<std::size_t>(piece) >= r.plain.size()) return;
+    if (r.plain[static_cast<std::size_t>(piece)]) {
+      if (used) (left ? r.mid_right : r.mid_left)[static_cast<std::size_t>(piece)] = 1;
+      return;
+    }
+    std::uint8_t& st = r.side_mid[static_cast<std::size_t>(k)];
+    if (st == 0) st = used ? 1 : 2;
+  }
+  // The optional staircase point over the middle of piece c (the side
+  // midpoint of the interior cell above), if any.
+  const StairVertex* top_midpoint(const Run& r, std::size_t c) const {
+    const auto& sv = stairs_.vertices;
+    const std::size_t a = mandatory_[r.chain[c] % mandatory_.size()];
+    const std::size_t k = (a + 1) % sv.size();
+    return sv[k].optional ? &sv[k] : nullptr;
+  }
+  bool column_takes_midpoint(const Run& r, std::int64_t c) const {
+    if (c < 0 || static_cast<std::size_t>(c) >= r.plain.size() || !r.plain[static_cast<std::size_t>(c)])
+      return false;
+    const std::size_t k = static_cast<std::size_t>(c);
+    // Columns of depth >= width take one side midpoint (atan(d / 2w) >=
+    // 26.57); shallower ones of depth >= width/2 split in two at the
+    // staircase midpoint above, if there is one, and the half takes it.
+    const double w = s_of(r, k + 1) - s_of(r, k), d = d_of(r, k);
+    return d >= w || (2 * d >= w && top_midpoint(r, k) != nullptr);
+  }
+  // A rectangle bl, br, tr, tl (counter-clockwise) with optional midpoints of
+  // its left and right sides: right triangles (see the header).
+  void rectangle(const Point& bl, const Point& br, const Point& tr, const Point& tl, bool ml, bool mr);
 
   const detail::Boundary& b_;
   std::uint32_t ring_;
   const Staircase& stairs_;
-  double g_ = 0;
-  // Ring: vertices v[i], edges e[i] from v[i] to v[i+1], directions t[i].
   std::vector<Point> v_, t_;
   std::vector<std::uint32_t> e_;
-  // Staircase: indices of the mandatory vertices; per ring vertex the
-  // position of its corner among them.
-  std::vector<std::size_t> mandatory_;
-  std::vector<std::size_t> corner_;
-  enum class Kind : std::uint8_t { convex, reflex, straight };
   std::vector<Kind> kind_;
-  // Per edge: a point of its staircase line (a turning vertex's corner).
-  std::vector<Point> stair_ref_;
-  // Per straight vertex: the staircase points over its two columns.
-  std::vector<Point> top_in_, top_out_;
+  std::vector<std::size_t> mandatory_;
+  std::vector<std::size_t> corner_;  // per turning vertex: position among the mandatory points
   std::unordered_map<geometry::PointKey, std::size_t, geometry::PointKeyHash> stair_index_;
   std::vector<std::uint8_t> stair_used_;
-  // Per ring vertex: where its region ends on the incoming / outgoing edge.
-  std::vector<Point> in_end_, out_end_;
-  // Per edge: number of columns, depth, and the side midpoints its first
-  // (left) and last (right) column must take for the vertex regions.
-  std::vector<std::int64_t> columns_;
-  std::vector<double> depth_;
-  std::vector<std::uint8_t> mid_first_, mid_last_;
   BandResult out_;
 };
 
@@ -240,62 +368,50 @@ void RectilinearBand::read_staircase() {
     if (!sv[k].optional) mandatory_.push_back(k);
   }
   if (mandatory_.size() < 4) fail("staircase has fewer than 4 vertices", v_[0]);
-  const Point& p0 = sv[mandatory_[0]].p;
-  const Point& p1 = sv[mandatory_[1]].p;
-  g_ = std::fabs(p1.x - p0.x) + std::fabs(p1.y - p0.y);
-  for (std::size_t k = 0; k < mandatory_.size(); ++k) {
-    const Point& a = sv[mandatory_[k]].p;
-    const Point& c = sv[mandatory_[(k + 1) % mandatory_.size()]].p;
-    const bool axis = (a.x == c.x) != (a.y == c.y);
-    if (!axis || std::fabs(c.x - a.x) + std::fabs(c.y - a.y) != g_)
-      fail("staircase steps are not all one cell size (graded bands are not supported yet)", a);
-  }
+  for (std::size_t k = 0; k < mandatory_.size(); ++k)
+    if ((P(k).x == P(k + 1).x) == (P(k).y == P(k + 1).y))
+      fail("internal: staircase step is not axis-parallel", P(k));
   stair_used_.assign(sv.size(), 0);
 }
 
 void RectilinearBand::match_corners() {
-  const auto& sv = stairs_.vertices;
   const std::size_t n = mandatory_.size(), m = v_.size();
-  auto dir = [&](std::size_t k) { return unit_axis(sv[mandatory_[k % n]].p, sv[mandatory_[(k + 1) % n]].p); };
   std::vector<std::size_t> corners, turning;
   for (std::size_t k = 0; k < n; ++k)
     if (!(dir(k + n - 1) == dir(k))) corners.push_back(k);
   for (std::size_t i = 0; i < m; ++i)
     if (kind_[i] != Kind::straight) turning.push_back(i);
-  const std::size_t mt = turning.size();
-  if (corners.size() != mt)
-    fail("staircase has " + std::to_string(corners.size()) + " corners for " + std::to_string(mt) +
-             " corners of the ring (the band is not the offset ring)",
-         v_[0]);
-  // Corner c belongs to ring vertex i if it turns the same way and lies at
-  // band depths in [g/2, 3g/2) from both edges.
-  auto fits = [&](std::size_t i, std::size_t c) {
-    const Point& s = sv[mandatory_[corners[c]]].p;
+  // Corner k belongs to turning vertex i if it turns the same way, its two
+  // steps have one size g (vertex blocks are uniform) and it lies at band
+  // depths in [g/2, 3g/2) from both edges. Corners between are the steps
+  // where the band's cell size changes.
+  auto fits = [&](std::size_t i, std::size_t k) {
     const Point& tin = t_[(i + m - 1) % m];
     const Point& tout = t_[i];
-    if (!(dir(corners[c] + n - 1) == tin) || !(dir(corners[c]) == tout)) return false;
-    const double din = along(s, left_normal(tin)) - along(v_[i], left_normal(tin));
-    const double dout = along(s, left_normal(tout)) - along(v_[i], left_normal(tout));
-    return din >= g_ / 2 && din < 1.5 * g_ && dout >= g_ / 2 && dout < 1.5 * g_;
+    if (!(dir(k + n - 1) == tin) || !(dir(k) == tout)) return false;
+    const double g = step(k);
+    if (step(k + n - 1) != g) return false;
+    const double din = along(P(k), left_normal(tin)) - along(v_[i], left_normal(tin));
+    const double dout = along(P(k), left_normal(tout)) - along(v_[i], left_normal(tout));
+    return din >= g / 2 && din < 1.5 * g && dout >= g / 2 && dout < 1.5 * g;
   };
   corner_.assign(m, 0);
-  for (std::size_t c0 = 0; c0 < mt; ++c0) {
-    if (!fits(turning[0], c0)) continue;
+  const std::size_t nc = corners.size();
+  for (std::size_t c0 = 0; c0 < nc; ++c0) {
+    if (!fits(turning[0], corners[c0])) continue;
+    std::size_t c = c0;
     bool all = true;
-    for (std::size_t q = 1; q < mt && all; ++q) all = fits(turning[q], (c0 + q) % mt);
-    if (!all) continue;
-    for (std::size_t q = 0; q < mt; ++q) corner_[turning[q]] = corners[(c0 + q) % mt];
-    // Every edge's staircase line passes through the corner of the last
-    // turning vertex at or before it.
-    stair_ref_.resize(m);
-    std::size_t last = turning.back();
-    for (std::size_t i = 0; i < m; ++i) {
-      if (kind_[i] != Kind::straight) last = i;
-      stair_ref_[i] = corner(last);
+    for (std::size_t q = 1; q < turning.size() && all; ++q) {
+      do c = (c + 1) % nc;
+      while (c != c0 && !fits(turning[q], corners[c]));
+      all = c != c0;
+      if (all) corner_[turning[q]] = corners[c];
     }
+    if (!all) continue;
+    corner_[turning[0]] = corners[c0];
     return;
   }
-  fail("staircase corners do not match the ring's vertices at band depths in [g/2, 3g/2)", v_[0]);
+  fail("staircase corners do not match the ring's corners at band depths in [g/2, 3g/2)", v_[0]);
 }
 
 std::vector<RegionVertex> RectilinearBand::stair_between(const Point& from, const Point& to, const Point& where) {
@@ -308,48 +424,9 @@ std::vector<RegionVertex> RectilinearBand::stair_between(const Point& from, cons
   for (std::size_t k = a->second;; k = (k + 1) % sv.size()) {
     out.push_back(RegionVertex{sv[k].p, sv[k].optional});
     if (k == b->second) break;
-    if (out.size() > 16) fail("a vertex region does not fit on the staircase (edge too short)", where);
+    if (out.size() > 32) fail("a region does not fit on the staircase", where);
   }
   return out;
-}
-
-void RectilinearBand::plan_edges() {
-  const std::size_t m = v_.size();
-  in_end_.resize(m);
-  out_end_.resize(m);
-  top_in_.resize(m);
-  top_out_.resize(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    const Point& tin = t_[(i + m - 1) % m];
-    if (kind_[i] == Kind::convex) {
-      out_end_[i] = project(v_[i], t_[i], corner(i));
-      in_end_[i] = project(v_[i], tin, corner(i));
-    } else if (kind_[i] == Kind::reflex) {
-      out_end_[i] = project(v_[i], t_[i], add(corner(i), t_[i], 2 * g_));
-      in_end_[i] = project(v_[i], tin, add(corner(i), left_normal(t_[i]), -2 * g_));
-    } else {
-      // Two columns around the vertex: from the grid line at least g/2
-      // before it to the one 2g further on.
-      const Point& ref = stair_ref_[i];
-      const double k = std::floor((along(v_[i], t_[i]) - along(ref, t_[i]) - g_ / 2) / g_);
-      top_in_[i] = add(ref, t_[i], k * g_);
-      top_out_[i] = add(top_in_[i], t_[i], 2 * g_);
-      in_end_[i] = project(v_[i], t_[i], top_in_[i]);
-      out_end_[i] = project(v_[i], t_[i], top_out_[i]);
-    }
-  }
-  columns_.resize(m);
-  depth_.resize(m);
-  mid_first_.assign(m, 0);
-  mid_last_.assign(m, 0);
-  for (std::size_t i = 0; i < m; ++i) {
-    const double len = along(in_end_[(i + 1) % m], t_[i]) - along(out_end_[i], t_[i]);
-    const double k = len / g_;
-    if (k < 0 || k != std::floor(k))
-      fail("the vertex regions at the two ends of an edge overlap (edge too short for its band)", v_[i]);
-    columns_[i] = static_cast<std::int64_t>(k);
-    depth_[i] = along(stair_ref_[i], left_normal(t_[i])) - along(v_[i], left_normal(t_[i]));
-  }
 }
 
 void RectilinearBand::use_stair_point(const Point& p, const Point& where) {
@@ -367,92 +444,267 @@ void RectilinearBand::emit(const std::array<Point, 3>& t) {
   out_.triangles.push_back(t);
 }
 
-void RectilinearBand::vertex_region(std::size_t i) {
+std::uint32_t RectilinearBand::edge_at(const Run& r, double s0, double s1) const {
   const std::size_t m = v_.size();
-  const std::size_t in = (i + m - 1) % m;
-  VertexFrame f;
-  f.v = v_[i];
-  f.s = kind_[i] == Kind::straight ? top_in_[i] : corner(i);
-  f.t_in = t_[in];
-  f.t_out = t_[i];
-  f.g = g_;
-  // Columns of depth >= g take one side midpoint (atan(d / 2g) >= 26.57).
-  f.in_column_takes_midpoint = columns_[in] > 0 && depth_[in] >= g_;
-  f.out_column_takes_midpoint = columns_[i] > 0 && depth_[i] >= g_;
-  VertexRegion r;
-  if (kind_[i] == Kind::convex) {
-    r = convex_vertex_rectangle(f);
-  } else if (kind_[i] == Kind::reflex) {
-    // The staircase from two steps before the corner to two steps after,
-    // reversed (the block walks it against the ring direction).
-    const Point n_out = left_normal(f.t_out);
-    auto stair = stair_between(add(f.s, n_out, -2 * g_), add(f.s, f.t_out, 2 * g_), f.v);
-    std::reverse(stair.begin(), stair.end());
-    r = reflex_vertex_block(f, stair);
-  } else {
-    auto stair = stair_between(top_in_[i], top_out_[i], f.v);
-    std::reverse(stair.begin(), stair.end());
-    r = straight_vertex_block(f, stair);
+  for (std::size_t i = r.a;; i = (i + 1) % m) {
+    const double lo = along(v_[i], r.t), hi = along(v_[(i + 1) % m], r.t);
+    if (lo <= s0 && s1 <= hi) return e_[i];
+    if ((i + 1) % m == r.b) break;
   }
-  const LocalTriangulation lt = triangulate_local_region(r.region, kVertexRegionGoodEnough);
-  if (lt.min_angle < 0) fail("no non-obtuse triangulation of the vertex region", f.v);
-#ifdef NICEMESH_RECT_DEBUG
-  if (lt.min_angle < 25)
-    std::fprintf(stderr, "region kind %d at (%.17g, %.17g) g=%g s=(%.17g, %.17g) min %.2f takes in %d out %d\n",
-                 static_cast<int>(kind_[i]), f.v.x, f.v.y, g_, f.s.x, f.s.y, lt.min_angle,
-                 f.in_column_takes_midpoint, f.out_column_takes_midpoint);
-#endif
+  fail("internal: a band piece straddles a vertex", world(r.t, s0, r.base));
+}
+
+// With midpoints_last, offered side midpoints are tried last: a region that
+// is good enough without them leaves its neighbours free (a midpoint it
+// takes, a neighbouring region must take too).
+void RectilinearBand::solve_region(const Builder& build, const Point& where, Run* in_run, std::int64_t left_k,
+                                   Run* out_run, std::int64_t right_k, std::uint32_t in_edge,
+                                   std::uint32_t out_edge, bool midpoints_last, bool probe) {
+  const SideMidpoint in_offer = offer(*in_run, left_k, true), out_offer = offer(*out_run, right_k, false);
+  auto plain = [&](SideMidpoint m) {
+    return midpoints_last && m == SideMidpoint::optional ? SideMidpoint::none : m;
+  };
+  VertexRegion region = build(plain(in_offer), plain(out_offer));
+  LocalTriangulation lt = triangulate_local_region(region.region, kVertexRegionGoodEnough);
+  if (lt.min_angle < kVertexRegionGoodEnough &&
+      (in_offer == SideMidpoint::optional || out_offer == SideMidpoint::optional)) {
+    VertexRegion r2 = build(in_offer, out_offer);
+    LocalTriangulation l2 = triangulate_local_region(r2.region, kVertexRegionGoodEnough);
+    if (l2.min_angle > lt.min_angle) {
+      region = std::move(r2);
+      lt = std::move(l2);
+    }
+  }
+  if (probe) {
+    // Only note the sides shared with other regions whose midpoint this
+    // region wants; they are decided before any region is solved for real.
+    auto want = [&](Run& r, std::int64_t k, bool left, std::int64_t idx) {
+      const std::int64_t piece = left ? k - 1 : k;
+      if (idx < 0 || !lt.used.size() || !lt.used[static_cast<std::size_t>(idx)]) return;
+      if (piece < 0 || static_cast<std::size_t>(piece) >= r.plain.size() || r.plain[static_cast<std::size_t>(piece)])
+        return;
+      r.side_mid[static_cast<std::size_t>(k)] = 1;
+    };
+    if (lt.min_angle >= 0) {
+      want(*in_run, left_k, true, region.in_mid);
+      want(*out_run, right_k, false, region.out_mid);
+    }
+    return;
+  }
+  if (lt.min_angle < 0) fail("no non-obtuse triangulation of the region", where);
   for (const auto& t : lt.triangles) emit(t);
-  const auto& bd = r.region.boundary;
+  const auto& bd = region.region.boundary;
   std::size_t prev = bd.size();
   for (std::size_t k = 0; k <= bd.size(); ++k) {
     const std::size_t kk = k % bd.size();
     if (!lt.used[kk]) continue;
     if (prev < bd.size()) {
-      const RegionSide s = r.side[prev];
-      if (s == RegionSide::out_edge) out_.ring_pieces.push_back({bd[prev].p, bd[kk].p, e_[i]});
-      if (s == RegionSide::in_edge) out_.ring_pieces.push_back({bd[prev].p, bd[kk].p, e_[in]});
+      const RegionSide s = region.side[prev];
+      if (s == RegionSide::out_edge || s == RegionSide::in_edge) {
+        std::uint32_t e = s == RegionSide::out_edge ? out_edge : in_edge;
+        if (e == UINT32_MAX) {
+          const Run& r = s == RegionSide::out_edge ? *out_run : *in_run;
+          const double s0 = along(bd[prev].p, r.t), s1 = along(bd[kk].p, r.t);
+          e = edge_at(r, std::min(s0, s1), std::max(s0, s1));
+        }
+        out_.ring_pieces.push_back({bd[prev].p, bd[kk].p, e});
+      }
     }
     prev = kk;
     if (k == bd.size()) break;
-    const RegionSide s = r.side[kk];
-    if (s == RegionSide::staircase || (s == RegionSide::in_column && !bd[kk].optional))
-      use_stair_point(bd[kk].p, f.v);
-    if (bd[kk].optional && s == RegionSide::out_column) mid_first_[i] = 1;
-    if (bd[kk].optional && s == RegionSide::in_column) mid_last_[in] = 1;
+    const RegionSide s = region.side[kk];
+    if (s == RegionSide::staircase ||
+        (s == RegionSide::in_column && static_cast<std::int64_t>(kk) != region.in_mid))
+      use_stair_point(bd[kk].p, where);
+  }
+  record(*in_run, left_k, true, region.in_mid >= 0 && lt.used[static_cast<std::size_t>(region.in_mid)]);
+  record(*out_run, right_k, false, region.out_mid >= 0 && lt.used[static_cast<std::size_t>(region.out_mid)]);
+}
+
+// Cuts a run into its regions: the vertex regions of its two end vertices
+// and of its straight vertices, transition regions around the steps of the
+// staircase (where the band's cell size changes: the columns on both sides
+// of a step), and plain columns.
+void RectilinearBand::plan_run(Run& r) {
+  const std::size_t m = v_.size(), n = mandatory_.size();
+  r.t = t_[r.a];
+  r.n = left_normal(r.t);
+  r.base = along(v_[r.a], r.n);
+  for (std::size_t k = corner_[r.a];; k = (k + 1) % n) {
+    r.chain.push_back(k);
+    if (k == corner_[r.b] && r.chain.size() > 1) break;
+    if (r.chain.size() > n + 1) fail("internal: staircase chain does not reach the next corner", v_[r.b]);
+  }
+  const std::size_t L = r.chain.size() - 1;
+  r.items.push_back({0, kind_[r.a] == Kind::reflex ? std::size_t{2} : std::size_t{0}, r.a});
+  for (std::size_t i = (r.a + 1) % m; i != r.b; i = (i + 1) % m) {
+    // Straight vertex: the two columns around it, from the chain point at
+    // least g/2 before it.
+    const double sv = along(v_[i], r.t);
+    std::size_t j = r.items.back().last;
+    while (j < L && s_of(r, j + 1) <= sv) ++j;
+    if (j >= L || d_of(r, j) != d_of(r, j + 1)) fail("a straight vertex sits under a staircase step", v_[i]);
+    const double g = s_of(r, j + 1) - s_of(r, j);
+    if (sv - s_of(r, j) < g / 2) {
+      if (j == 0) fail("a straight vertex is too close to a vertex region", v_[i]);
+      --j;
+    }
+    if (j + 2 > L || j < r.items.back().last || d_of(r, j) != d_of(r, j + 2) ||
+        s_of(r, j + 2) - s_of(r, j) != 2 * g)
+      fail("the staircase over a straight vertex is not two equal steps", v_[i]);
+    r.items.push_back({j, j + 2, i});
+  }
+  if (L < 2 && kind_[r.b] == Kind::reflex) fail("the reflex block does not fit on the staircase", v_[r.b]);
+  r.items.push_back({kind_[r.b] == Kind::reflex ? L - 2 : L, L, r.b});
+  for (std::size_t q = 0; q + 1 < r.items.size(); ++q)
+    if (r.items[q].last > r.items[q + 1].first)
+      fail("the vertex regions at the two ends of an edge overlap (edge too short for its band)",
+           v_[r.items[q].vertex]);
+
+  r.plain.assign(L, 0);
+  r.mid_left.assign(L, 0);
+  r.mid_right.assign(L, 0);
+  r.side_mid.assign(L + 1, 0);
+  std::vector<Item> transitions;
+  for (std::size_t q = 0; q + 1 < r.items.size(); ++q) {
+    const std::size_t lo = r.items[q].last, hi = r.items[q + 1].first;
+    for (std::size_t c = lo; c < hi; ++c) r.plain[c] = s_of(r, c + 1) != s_of(r, c);
+    for (std::size_t c = lo; c < hi; ++c) {
+      if (s_of(r, c + 1) != s_of(r, c)) continue;
+      // A step (one or more vertical pieces c..e). The deeper column beside
+      // it (the wider one) takes the step on its side: the transition region.
+      std::size_t e = c;
+      while (e + 1 < hi && s_of(r, e + 2) == s_of(r, e + 1)) ++e;
+      const bool before_deeper = d_of(r, c) > d_of(r, e + 1);
+      if ((before_deeper && c == lo) || (!before_deeper && e + 2 > hi)) {
+        fail("a change of band size right beside a vertex region", P(r.chain[c]));
+      }
+      const std::size_t first = before_deeper ? c - 1 : c, last = before_deeper ? e + 1 : e + 2;
+      if (!transitions.empty() && transitions.back().last > first)
+        transitions.back().last = std::max(transitions.back().last, last);
+      else
+        transitions.push_back({first, last, SIZE_MAX});
+      c = e;
+    }
+  }
+  for (const Item& it : transitions)
+    for (std::size_t c = it.first; c < it.last; ++c) r.plain[c] = 0;
+  // Keep the items in chain order: end regions first and last.
+  std::vector<Item> all;
+  std::size_t tq = 0;
+  for (const Item& it : r.items) {
+    while (tq < transitions.size() && transitions[tq].first < it.first) all.push_back(transitions[tq++]);
+    all.push_back(it);
+  }
+  r.items = std::move(all);
+}
+
+void RectilinearBand::turning_region(std::size_t i, Run& in_run, Run& out_run) {
+  const std::size_t m = v_.size();
+  const std::size_t in = (i + m - 1) % m;
+  VertexFrame f;
+  f.v = v_[i];
+  f.s = P(corner_[i]);
+  f.t_in = t_[in];
+  f.t_out = t_[i];
+  f.g = step(corner_[i]);
+  std::vector<RegionVertex> stair;
+  if (kind_[i] == Kind::reflex) {
+    // The staircase from two steps before the corner to two steps after,
+    // reversed (the block walks it against the ring direction).
+    const Point n_out = left_normal(f.t_out);
+    stair = stair_between(add(f.s, n_out, -2 * f.g), add(f.s, f.t_out, 2 * f.g), f.v);
+    std::reverse(stair.begin(), stair.end());
+  }
+  const bool convex = kind_[i] == Kind::convex;
+  const Builder build = [&](SideMidpoint in_side, SideMidpoint out_side) {
+    VertexFrame g = f;
+    g.in_side = in_side;
+    g.out_side = out_side;
+    return convex ? convex_vertex_rectangle(g) : reflex_vertex_block(g, stair);
+  };
+  solve_region(build, f.v, &in_run, static_cast<std::int64_t>(in_run.items.back().first), &out_run,
+               static_cast<std::int64_t>(out_run.items.front().last), e_[in], e_[i], true);
+}
+
+void RectilinearBand::straight_region(Run& r, const Item& it) {
+  VertexFrame f;
+  f.v = v_[it.vertex];
+  f.t_in = r.t;
+  f.t_out = r.t;
+  f.g = s_of(r, it.first + 1) - s_of(r, it.first);
+  f.s = P(r.chain[it.first]);
+  auto stair = stair_between(P(r.chain[it.first]), P(r.chain[it.last]), f.v);
+  std::reverse(stair.begin(), stair.end());
+  const Builder build = [&](SideMidpoint in_side, SideMidpoint out_side) {
+    VertexFrame g = f;
+    g.in_side = in_side;
+    g.out_side = out_side;
+    return straight_vertex_block(g, stair);
+  };
+  solve_region(build, f.v, &r, static_cast<std::int64_t>(it.first), &r, static_cast<std::int64_t>(it.last),
+               UINT32_MAX, UINT32_MAX, true);
+}
+
+void RectilinearBand::transition_region(Run& r, const Item& it, bool probe) {
+  const Point& top0 = P(r.chain[it.first]);
+  const auto stair = stair_between(top0, P(r.chain[it.last]), top0);
+  const Builder build = [&](SideMidpoint left, SideMidpoint right) {
+    return transition_block(r.t, r.base, stair, left, right);
+  };
+  // A step as deep as the column is wide needs the midpoint of the column's
+  // far side (census); transitions are solved first and take what they need.
+  solve_region(build, top0, &r, static_cast<std::int64_t>(it.first), &r, static_cast<std::int64_t>(it.last),
+               UINT32_MAX, UINT32_MAX, true, probe);
+}
+
+void RectilinearBand::rectangle(const Point& bl, const Point& br, const Point& tr, const Point& tl, bool ml,
+                                bool mr) {
+  const Point l = mid(bl, tl), rr = mid(br, tr);
+  if (ml && mr) {
+    emit({l, bl, br});
+    emit({l, br, rr});
+    emit({l, rr, tr});
+    emit({l, tr, tl});
+  } else if (ml) {
+    emit({bl, br, l});
+    emit({l, br, tr});
+    emit({l, tr, tl});
+  } else if (mr) {
+    emit({bl, br, rr});
+    emit({bl, rr, tl});
+    emit({tl, rr, tr});
+  } else {
+    emit({bl, br, tr});
+    emit({bl, tr, tl});
   }
 }
 
-void RectilinearBand::columns(std::size_t i) {
-  const Point& t = t_[i];
-  const Point& s = stair_ref_[i];
-  for (std::int64_t j = 0; j < columns_[i]; ++j) {
-    const Point bl = add(out_end_[i], t, static_cast<double>(j) * g_);
-    const Point br = add(out_end_[i], t, static_cast<double>(j + 1) * g_);
-    const Point tl = project(s, t, bl), tr = project(s, t, br);
+void RectilinearBand::plain_columns(Run& r) {
+  for (std::size_t c = 0; c < r.plain.size(); ++c) {
+    if (!r.plain[c]) continue;
+    const double s0 = s_of(r, c), s1 = s_of(r, c + 1);
+    const Point bl = world(r.t, s0, r.base), br = world(r.t, s1, r.base);
+    const Point& tl = P(r.chain[c]);
+    const Point& tr = P(r.chain[c + 1]);
     use_stair_point(tl, bl);
     use_stair_point(tr, br);
-    const bool ml = j == 0 && mid_first_[i], mr = j + 1 == columns_[i] && mid_last_[i];
-    const Point l = mid(bl, tl), r = mid(br, tr);
-    // Right triangles with legs g and d (or d/2): see the header.
-    if (ml && mr) {
-      emit({l, bl, br});
-      emit({l, br, r});
-      emit({l, r, tr});
-      emit({l, tr, tl});
-    } else if (ml) {
-      emit({bl, br, l});
-      emit({l, br, tr});
-      emit({l, tr, tl});
-    } else if (mr) {
-      emit({bl, br, r});
-      emit({bl, r, tl});
-      emit({tl, r, tr});
-    } else {
-      emit({bl, br, tr});
-      emit({bl, tr, tl});
+    const bool ml = r.mid_left[c], mr = r.mid_right[c];
+    const std::uint32_t e = edge_at(r, s0, s1);
+    if ((ml || mr) && d_of(r, c) < s1 - s0) {
+      // Shallow column taking a side midpoint: two half columns.
+      const StairVertex* tm = top_midpoint(r, c);
+      if (tm == nullptr) fail("internal: a shallow column was asked for a side midpoint", bl);
+      use_stair_point(tm->p, bl);
+      const Point bm = world(r.t, (s0 + s1) / 2, r.base);
+      rectangle(bl, bm, tm->p, tl, ml, false);
+      rectangle(bm, br, tr, tm->p, false, mr);
+      out_.ring_pieces.push_back({bl, bm, e});
+      out_.ring_pieces.push_back({bm, br, e});
+      continue;
     }
-    out_.ring_pieces.push_back({bl, br, e_[i]});
+    rectangle(bl, br, tr, tl, ml, mr);
+    out_.ring_pieces.push_back({bl, br, e});
   }
 }
 
@@ -461,13 +713,31 @@ BandResult RectilinearBand::run() {
   read_ring();
   read_staircase();
   match_corners();
-  plan_edges();
-  for (std::size_t i = 0; i < v_.size(); ++i) vertex_region(i);
-  for (std::size_t i = 0; i < v_.size(); ++i) columns(i);
+  const std::size_t m = v_.size();
+  std::vector<std::size_t> turning;
+  for (std::size_t i = 0; i < m; ++i)
+    if (kind_[i] != Kind::straight) turning.push_back(i);
+  std::vector<Run> runs(turning.size());
+  for (std::size_t q = 0; q < turning.size(); ++q) {
+    runs[q].a = turning[q];
+    runs[q].b = turning[(q + 1) % turning.size()];
+    plan_run(runs[q]);
+  }
+  for (bool probe : {true, false})
+    for (Run& r : runs)
+      for (const Item& it : r.items)
+        if (it.vertex == SIZE_MAX) transition_region(r, it, probe);
+  for (std::size_t q = 0; q < runs.size(); ++q) {
+    turning_region(runs[q].a, runs[(q + runs.size() - 1) % runs.size()], runs[q]);
+    for (const Item& it : runs[q].items)
+      if (it.vertex != SIZE_MAX && kind_[it.vertex] == Kind::straight) straight_region(runs[q], it);
+  }
+  for (Run& r : runs) plain_columns(r);
   for (std::size_t k : mandatory_)
     if (!stair_used_[k]) fail("internal: a staircase vertex is not used by the band", stairs_.vertices[k].p);
   return std::move(out_);
 }
+
 
 }  // namespace
 

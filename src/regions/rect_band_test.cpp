@@ -58,8 +58,8 @@ VertexRegion reflex_case(const Point& v, bool stair_midpoints) {
   f.t_in = {0, 1};
   f.t_out = {1, 0};
   f.g = 1;
-  f.out_column_takes_midpoint = f.s.y - v.y >= 1;
-  f.in_column_takes_midpoint = v.x - f.s.x >= 1;
+  f.out_side = f.s.y - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  f.in_side = v.x - f.s.x >= 1 ? SideMidpoint::optional : SideMidpoint::none;
   std::vector<RegionVertex> stair;
   for (int k = 4; k >= 0; --k) {
     const bool half = k % 2 == 1;
@@ -82,8 +82,8 @@ VertexRegion convex_case(const Point& v, bool takes) {
   f.t_in = {0, -1};
   f.t_out = {1, 0};
   f.g = 1;
-  f.out_column_takes_midpoint = takes && f.s.y - v.y >= 1;
-  f.in_column_takes_midpoint = takes && f.s.x - v.x >= 1;
+  f.out_side = takes && f.s.y - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  f.in_side = takes && f.s.x - v.x >= 1 ? SideMidpoint::optional : SideMidpoint::none;
   return convex_vertex_rectangle(f);
 }
 
@@ -96,7 +96,7 @@ VertexRegion straight_case(const Point& v, bool stair_midpoints) {
   f.g = 1;
   const double top = std::ceil(v.y + 0.5), left = std::floor(v.x - 0.5);
   f.s = {left, top};
-  f.out_column_takes_midpoint = f.in_column_takes_midpoint = top - v.y >= 1;
+  f.out_side = f.in_side = top - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
   std::vector<RegionVertex> stair;
   for (int k = 4; k >= 0; --k) {
     const bool half = k % 2 == 1;
@@ -104,6 +104,68 @@ VertexRegion straight_case(const Point& v, bool stair_midpoints) {
     stair.push_back({{left + 0.5 * k, top}, half});
   }
   return straight_vertex_block(f, stair);
+}
+
+// A step of the staircase along an edge in direction +x (domain above):
+// the transition region is the deeper (wider, width 1) column beside it; the
+// shallow neighbour has width 1/2 and depth dB in [1/4, 3/4); the step is
+// 1/2, or 1 when dB < 1/2. `far_takes`: the deep column's neighbour on the
+// far side (a plain column, or another region) takes a side midpoint.
+VertexRegion transition_case(double dB, bool step_one, bool big_left, bool stair_midpoints, bool far_takes) {
+  const double dA = dB + (step_one ? 1.0 : 0.5);
+  std::vector<RegionVertex> stair;
+  auto add = [&](double x, double y, bool optional) {
+    if (!optional || stair_midpoints) stair.push_back({{x, y}, optional});
+  };
+  if (big_left) {
+    add(0, dA, false);
+    add(0.5, dA, true);
+    add(1, dA, false);
+    if (step_one) {
+      add(1, dB + 0.75, true);
+      add(1, dB + 0.5, false);
+    }
+    add(1, dB + 0.25, true);
+    add(1, dB, false);
+  } else {
+    add(0, dB, false);
+    add(0, dB + 0.25, true);
+    if (step_one) {
+      add(0, dB + 0.5, false);
+      add(0, dB + 0.75, true);
+    }
+    add(0, dA, false);
+    add(0.5, dA, true);
+    add(1, dA, false);
+  }
+  // The far neighbour: a plain column of the same width and depth (takes a
+  // midpoint when dA >= 1) or another region that has decided against one.
+  const SideMidpoint big = far_takes && dA >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  const SideMidpoint small = dB >= 0.5 ? SideMidpoint::optional : SideMidpoint::none;
+  return transition_block({1, 0}, 0, stair, big_left ? big : small, big_left ? small : big);
+}
+
+template <class Make>
+Worst sweep1(int n, Make make) {
+  Worst w;
+  for (int i = 0; i < n; ++i) {
+    const double x = i / static_cast<double>(n);  // dyadic for n a power of two
+    const VertexRegion r = make(x);
+    const LocalTriangulation t = triangulate_local_region(r.region, kVertexRegionGoodEnough);
+    ++w.cases;
+    if (t.min_angle < 0) {
+      ++w.failures;
+      w.angle = -1;
+      w.where = {x, 0};
+      continue;
+    }
+    expect_nice(t, r.region);
+    if (t.min_angle < w.angle) {
+      w.angle = t.min_angle;
+      w.where = {x, 0};
+    }
+  }
+  return w;
 }
 
 template <class Make>
@@ -136,36 +198,60 @@ int census_resolution() {
   return s ? std::atoi(s) : 24;
 }
 
-TEST(RectBandCensus, VertexRegionsWorstAngles) {
+TEST(RectBandCensus, WorstAnglesPerConstruction) {
   const int n = census_resolution();
   struct Row {
     std::string name;
+    bool engine;  // a case the engine meets (asserted); else for comparison
     Worst w;
   };
   std::vector<Row> rows;
   // The cases the engine meets: the classifier makes the staircase cells
   // beside reflex and straight vertices the band's size (so their side
-  // midpoints are offered), and columns of depth >= g take a side midpoint.
-  rows.push_back({"reflex 270", sweep(n, [](const Point& v) { return reflex_case(v, true); })});
-  rows.push_back({"straight 180", sweep(n, [](const Point& v) { return straight_case(v, true); })});
-  rows.push_back({"convex 90", sweep(n, [](const Point& v) { return convex_case(v, true); })});
-  const std::size_t used = rows.size();
-  // For comparison only (the engine avoids them), at a coarser resolution:
-  // without the midpoints.
+  // midpoints are offered), and columns of depth >= width take a side
+  // midpoint (shallower ones by splitting at the staircase midpoint above).
+  rows.push_back({"reflex 270", true, sweep(n, [](const Point& v) { return reflex_case(v, true); })});
+  rows.push_back({"straight 180", true, sweep(n, [](const Point& v) { return straight_case(v, true); })});
+  rows.push_back({"convex 90", true, sweep(n, [](const Point& v) { return convex_case(v, true); })});
+  for (bool far_takes : {true, false})
+    for (bool mids : {true, false})
+      for (bool big_left : {true, false})
+        for (bool step_one : {false, true}) {
+          const std::string name = std::string("step ") + (big_left ? "down " : "up ") + (step_one ? "1" : "1/2") +
+                                   (mids ? "" : ", no staircase midpoints") +
+                                   (far_takes ? "" : ", far side takes no midpoint");
+          // dB in [1/4, 3/4) for steps of 1/2, [1/4, 1/2) for steps of 1.
+          const Worst w = sweep1(128, [&](double x) {
+            return transition_case(0.25 + (step_one ? 0.25 : 0.5) * x, step_one, big_left, mids, far_takes);
+          });
+          // A deep column's far neighbour always takes the midpoint except
+          // when it is a wider column without a staircase midpoint above
+          // (README, limitations): that case is for comparison.
+          rows.push_back({name, far_takes || !step_one, w});
+        }
   const int nc = std::max(4, n / 2);
-  rows.push_back({"(reflex 270 without staircase midpoints)", sweep(nc, [](const Point& v) { return reflex_case(v, false); })});
-  rows.push_back({"(straight 180 without staircase midpoints)", sweep(nc, [](const Point& v) { return straight_case(v, false); })});
-  rows.push_back({"(convex 90 without column midpoints)", sweep(nc, [](const Point& v) { return convex_case(v, false); })});
-  std::printf("\nCensus of vertex regions (%d x %d offsets each; comparison rows %d x %d):\n", n, n, nc, nc);
-  std::printf("| case | cases | no triangulation | worst smallest angle | at offset |\n|---|---|---|---|---|\n");
-  for (const Row& r : rows)
-    std::printf("| %s | %d | %d | %.2f | (%.4f, %.4f) |\n", r.name.c_str(), r.w.cases, r.w.failures, r.w.angle,
-                r.w.where.x, r.w.where.y);
-  for (std::size_t k = 0; k < used; ++k) {
-    EXPECT_EQ(rows[k].w.failures, 0) << rows[k].name;
+  rows.push_back({"reflex 270 without staircase midpoints", false,
+                  sweep(nc, [](const Point& v) { return reflex_case(v, false); })});
+  rows.push_back({"straight 180 without staircase midpoints", false,
+                  sweep(nc, [](const Point& v) { return straight_case(v, false); })});
+  rows.push_back({"convex 90 without column midpoints", false,
+                  sweep(nc, [](const Point& v) { return convex_case(v, false); })});
+  std::printf("\nConfiguration census (vertex offsets %d x %d, comparison rows %d x %d; step depths 128):\n", n, n,
+              nc, nc);
+  std::printf("| construction | met by the engine | cases | no triangulation | worst smallest angle | at |\n"
+              "|---|---|---|---|---|---|\n");
+  double guaranteed = 180;
+  for (const Row& r : rows) {
+    std::printf("| %s | %s | %d | %d | %.2f | (%.4f, %.4f) |\n", r.name.c_str(), r.engine ? "yes" : "no", r.w.cases,
+                r.w.failures, r.w.angle, r.w.where.x, r.w.where.y);
+    if (r.engine) guaranteed = std::min(guaranteed, r.w.angle);
+  }
+  std::printf("minimum over the cases the engine meets: %.2f degrees\n", guaranteed);
+  for (const Row& r : rows) {
+    if (!r.engine) continue;
+    EXPECT_EQ(r.w.failures, 0) << r.name;
     // The engine's guarantee (api.cpp kMinAngleGuarantee).
-    EXPECT_GE(rows[k].w.angle, 25.0) << rows[k].name << " at offset (" << rows[k].w.where.x << ", "
-                                     << rows[k].w.where.y << ")";
+    EXPECT_GE(r.w.angle, 25.0) << r.name << " at (" << r.w.where.x << ", " << r.w.where.y << ")";
   }
 }
 
