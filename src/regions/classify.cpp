@@ -54,6 +54,15 @@ class Classifier {
     return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
   }
   void classify_leaves();
+  // Splits the leaves among `cells` and restores the refinement rules;
+  // false if there were none.
+  bool split_all(const std::vector<std::uint32_t>& cells) {
+    if (cells.empty()) return false;
+    for (std::uint32_t c : cells)
+      if (qt_.is_leaf(c)) ft_.split(c);
+    ft_.refine();
+    return true;
+  }
   int side_away_from_boundary(std::uint32_t c) const;
   void stair_edges(std::vector<StairEdge>& out);
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges, std::vector<Point>& pinches);
@@ -331,12 +340,7 @@ Classification Classifier::run() {
             break;
           }
       }
-      if (!coarse.empty()) {
-        for (std::uint32_t c : coarse)
-          if (qt_.is_leaf(c)) ft_.split(c);
-        ft_.refine();
-        continue;
-      }
+      if (split_all(coarse)) continue;
     }
     // Beside a reflex or straight vertex, the vertex region takes the side
     // midpoints of the staircase cells (rect_band.hpp; without them its
@@ -370,12 +374,7 @@ Classification Classifier::run() {
           }
         }
       }
-      if (!coarse.empty()) {
-        for (std::uint32_t c : coarse)
-          if (qt_.is_leaf(c)) ft_.split(c);
-        ft_.refine();
-        continue;
-      }
+      if (split_all(coarse)) continue;
     }
     std::vector<StairEdge> edges;
     std::vector<std::vector<std::uint32_t>> loops;

@@ -51,15 +51,23 @@ void expect_nice(const LocalTriangulation& t, const LocalRegion& r) {
 
 // Reflex vertex at v (in the unit grid), outgoing edge +x, incoming edge
 // going up (+y) from below, domain on the left of both.
-VertexRegion reflex_case(const Point& v, bool stair_midpoints) {
+// What a vertex region's neighbour puts on their shared side of depth d: a
+// column takes an optional midpoint when d >= 1; with `forced`, a transition
+// region beside it (deep columns have d >= 1.25) has made it mandatory.
+SideMidpoint side_offer(double d, bool forced) {
+  if (forced && d >= 1.25) return SideMidpoint::mandatory;
+  return d >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+}
+
+VertexRegion reflex_case(const Point& v, bool stair_midpoints, bool forced = false) {
   VertexFrame f;
   f.v = v;
   f.s = {std::floor(v.x - 0.5), std::ceil(v.y + 0.5)};
   f.t_in = {0, 1};
   f.t_out = {1, 0};
   f.g = 1;
-  f.out_side = f.s.y - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
-  f.in_side = v.x - f.s.x >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  f.out_side = side_offer(f.s.y - v.y, forced);
+  f.in_side = side_offer(v.x - f.s.x, forced);
   std::vector<RegionVertex> stair;
   for (int k = 4; k >= 0; --k) {
     const bool half = k % 2 == 1;
@@ -75,20 +83,20 @@ VertexRegion reflex_case(const Point& v, bool stair_midpoints) {
 }
 
 // Convex vertex at v: outgoing edge +x, incoming edge going down (-y).
-VertexRegion convex_case(const Point& v, bool takes) {
+VertexRegion convex_case(const Point& v, bool takes, bool forced = false) {
   VertexFrame f;
   f.v = v;
   f.s = {std::ceil(v.x + 0.5), std::ceil(v.y + 0.5)};
   f.t_in = {0, -1};
   f.t_out = {1, 0};
   f.g = 1;
-  f.out_side = takes && f.s.y - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
-  f.in_side = takes && f.s.x - v.x >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  f.out_side = takes ? side_offer(f.s.y - v.y, forced) : SideMidpoint::none;
+  f.in_side = takes ? side_offer(f.s.x - v.x, forced) : SideMidpoint::none;
   return convex_vertex_rectangle(f);
 }
 
 // Straight vertex at v: both edges +x, domain above.
-VertexRegion straight_case(const Point& v, bool stair_midpoints) {
+VertexRegion straight_case(const Point& v, bool stair_midpoints, bool forced = false) {
   VertexFrame f;
   f.v = v;
   f.t_in = {1, 0};
@@ -96,7 +104,7 @@ VertexRegion straight_case(const Point& v, bool stair_midpoints) {
   f.g = 1;
   const double top = std::ceil(v.y + 0.5), left = std::floor(v.x - 0.5);
   f.s = {left, top};
-  f.out_side = f.in_side = top - v.y >= 1 ? SideMidpoint::optional : SideMidpoint::none;
+  f.out_side = f.in_side = side_offer(top - v.y, forced);
   std::vector<RegionVertex> stair;
   for (int k = 4; k >= 0; --k) {
     const bool half = k % 2 == 1;
@@ -111,7 +119,8 @@ VertexRegion straight_case(const Point& v, bool stair_midpoints) {
 // shallow neighbour has width 1/2 and depth dB in [1/4, 3/4); the step is
 // 1/2, or 1 when dB < 1/2. `far_takes`: the deep column's neighbour on the
 // far side (a plain column, or another region) takes a side midpoint.
-VertexRegion transition_case(double dB, bool step_one, bool big_left, bool stair_midpoints, bool far_takes) {
+VertexRegion transition_case(double dB, bool step_one, bool big_left, bool stair_midpoints, bool far_takes,
+                             bool near_forced = false) {
   const double dA = dB + (step_one ? 1.0 : 0.5);
   std::vector<RegionVertex> stair;
   auto add = [&](double x, double y, bool optional) {
@@ -141,54 +150,50 @@ VertexRegion transition_case(double dB, bool step_one, bool big_left, bool stair
   // The far neighbour: a plain column of the same width and depth (takes a
   // midpoint when dA >= 1) or another region that has decided against one.
   const SideMidpoint big = far_takes && dA >= 1 ? SideMidpoint::optional : SideMidpoint::none;
-  const SideMidpoint small = dB >= 0.5 ? SideMidpoint::optional : SideMidpoint::none;
+  // The shallow neighbour: a plain column (takes one when dB >= 1/2), or the
+  // deep column of the next step, which may require it (near_forced).
+  const SideMidpoint small = dB >= 0.5 ? (near_forced ? SideMidpoint::mandatory : SideMidpoint::optional)
+                                       : SideMidpoint::none;
   return transition_block({1, 0}, 0, stair, big_left ? big : small, big_left ? small : big);
 }
 
+// Triangulates one case and keeps the worst.
+void measure(Worst& w, const Point& where, const VertexRegion& r) {
+  const LocalTriangulation t = triangulate_local_region(r.region, kVertexRegionGoodEnough);
+  ++w.cases;
+  if (t.min_angle < 0) {
+    ++w.failures;
+    w.angle = -1;
+    w.where = where;
+    return;
+  }
+  expect_nice(t, r.region);
+  if (t.min_angle < w.angle) {
+    w.angle = t.min_angle;
+    w.where = where;
+  }
+}
+
+// One parameter in [0, 1) on n values (dyadic for n a power of two).
 template <class Make>
 Worst sweep1(int n, Make make) {
   Worst w;
   for (int i = 0; i < n; ++i) {
-    const double x = i / static_cast<double>(n);  // dyadic for n a power of two
-    const VertexRegion r = make(x);
-    const LocalTriangulation t = triangulate_local_region(r.region, kVertexRegionGoodEnough);
-    ++w.cases;
-    if (t.min_angle < 0) {
-      ++w.failures;
-      w.angle = -1;
-      w.where = {x, 0};
-      continue;
-    }
-    expect_nice(t, r.region);
-    if (t.min_angle < w.angle) {
-      w.angle = t.min_angle;
-      w.where = {x, 0};
-    }
+    const double x = i / static_cast<double>(n);
+    measure(w, {x, 0}, make(x));
   }
   return w;
 }
 
+// Vertex offsets in [0, 1)^2 on an n x n grid, including the grid line
+// itself and 1/2.
 template <class Make>
 Worst sweep(int n, Make make) {
   Worst w;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      // Offsets in [0, 1), including the grid line itself and 1/2.
       const Point v{i / static_cast<double>(n), j / static_cast<double>(n)};
-      const VertexRegion r = make(v);
-      const LocalTriangulation t = triangulate_local_region(r.region, kVertexRegionGoodEnough);
-      ++w.cases;
-      if (t.min_angle < 0) {
-        ++w.failures;
-        w.angle = -1;
-        w.where = v;
-        continue;
-      }
-      expect_nice(t, r.region);
-      if (t.min_angle < w.angle) {
-        w.angle = t.min_angle;
-        w.where = v;
-      }
+      measure(w, v, make(v));
     }
   return w;
 }
@@ -213,6 +218,14 @@ TEST(RectBandCensus, WorstAnglesPerConstruction) {
   rows.push_back({"reflex 270", true, sweep(n, [](const Point& v) { return reflex_case(v, true); })});
   rows.push_back({"straight 180", true, sweep(n, [](const Point& v) { return straight_case(v, true); })});
   rows.push_back({"convex 90", true, sweep(n, [](const Point& v) { return convex_case(v, true); })});
+  // The same with the midpoints of deep sides required by a transition
+  // region next to it (solve order: transitions first).
+  rows.push_back({"reflex 270, deep sides' midpoints required", true,
+                  sweep(n, [](const Point& v) { return reflex_case(v, true, true); })});
+  rows.push_back({"straight 180, deep sides' midpoints required", true,
+                  sweep(n, [](const Point& v) { return straight_case(v, true, true); })});
+  rows.push_back({"convex 90, deep sides' midpoints required", true,
+                  sweep(n, [](const Point& v) { return convex_case(v, true, true); })});
   for (bool far_takes : {true, false})
     for (bool mids : {true, false})
       for (bool big_left : {true, false})
@@ -229,6 +242,9 @@ TEST(RectBandCensus, WorstAnglesPerConstruction) {
           // (README, limitations): that case is for comparison.
           rows.push_back({name, far_takes || !step_one, w});
         }
+  for (bool big_left : {true, false})
+    rows.push_back({std::string("step ") + (big_left ? "down" : "up") + " 1/2, shallow side's midpoint required", true,
+                    sweep1(128, [&](double x) { return transition_case(0.25 + 0.5 * x, false, big_left, true, true, true); })});
   const int nc = std::max(4, n / 2);
   rows.push_back({"reflex 270 without staircase midpoints", false,
                   sweep(nc, [](const Point& v) { return reflex_case(v, false); })});
