@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 namespace nicemesh::geometry {
@@ -50,19 +51,97 @@ inline int exact_sign(double p, double q, double r, double s, bool plus) {
 
 int sign_of(double v) { return (v > 0) - (v < 0); }
 
-// Exact (a - o) x (b - o).
+// Exact sums of products by floating-point expansions (Shewchuk): every
+// product is split exactly into two doubles, the terms are added into a
+// nonoverlapping expansion without rounding, and the sign of the sum is the
+// sign of its largest component. Valid while no product over- or
+// underflows; outside that range (or for non-finite input) GMP decides.
+class ExactSum {
+ public:
+  // Adds s * a * b (s = +1 or -1).
+  void add_product(double a, double b, double s) {
+    const double x = a * b;
+    double ahi, alo, bhi, blo;
+    split(a, ahi, alo);
+    split(b, bhi, blo);
+    const double err = alo * blo - (((x - ahi * bhi) - alo * bhi) - ahi * blo);
+    grow(s * x);
+    grow(s * err);
+  }
+  int sign() const {
+    for (int i = n_ - 1; i >= 0; --i)
+      if (e_[i] != 0) return e_[i] > 0 ? 1 : -1;
+    return 0;
+  }
+
+ private:
+  void grow(double b) {
+    double q = b;
+    int k = 0;
+    for (int i = 0; i < n_; ++i) {
+      const double hi = q + e_[i];
+      const double bv = hi - q;
+      const double av = hi - bv;
+      const double lo = (q - av) + (e_[i] - bv);
+      q = hi;
+      if (lo != 0) e_[k++] = lo;
+    }
+    if (q != 0) e_[k++] = q;
+    n_ = k;
+  }
+  double e_[40] = {};
+  int n_ = 0;
+};
+
+// Products of these magnitudes neither overflow nor lose their error term
+// to underflow.
+bool expansion_safe(std::initializer_list<double> v) {
+  for (double x : v)
+    if (!std::isfinite(x) || std::fabs(x) > 1e100 || (x != 0 && std::fabs(x) < 1e-100)) return false;
+  return true;
+}
+
+// Exact (b - a) x (c - a).
 int orient_exact(const Point& a, const Point& b, const Point& c) {
+  if (expansion_safe({a.x, a.y, b.x, b.y, c.x, c.y})) {
+    ExactSum e;
+    e.add_product(b.x, c.y, 1);
+    e.add_product(b.y, c.x, -1);
+    e.add_product(a.x, c.y, -1);
+    e.add_product(a.y, c.x, 1);
+    e.add_product(a.x, b.y, 1);
+    e.add_product(a.y, b.x, -1);
+    return e.sign();
+  }
   mpq_class ax(a.x), ay(a.y), bx(b.x), by(b.y), cx(c.x), cy(c.y);
   mpq_class det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
   return sign_of(det);
 }
 
+// Exact (a - b) . (c - d).
 int dot4_exact(const Point& a, const Point& b, const Point& c, const Point& d) {
+  if (expansion_safe({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
+    ExactSum e;
+    e.add_product(a.x, c.x, 1);
+    e.add_product(a.x, d.x, -1);
+    e.add_product(b.x, c.x, -1);
+    e.add_product(b.x, d.x, 1);
+    e.add_product(a.y, c.y, 1);
+    e.add_product(a.y, d.y, -1);
+    e.add_product(b.y, c.y, -1);
+    e.add_product(b.y, d.y, 1);
+    return e.sign();
+  }
   mpq_class v = (mpq_class(a.x) - mpq_class(b.x)) * (mpq_class(c.x) - mpq_class(d.x)) +
                 (mpq_class(a.y) - mpq_class(b.y)) * (mpq_class(c.y) - mpq_class(d.y));
   return sign_of(v);
 }
 
+}  // namespace
+
+namespace {
+// Sign of a - b for doubles (exact).
+int cmp(double a, double b) { return (a > b) - (a < b); }
 }  // namespace
 
 int orient2d(const Point& a, const Point& b, const Point& c) {
@@ -72,6 +151,12 @@ int orient2d(const Point& a, const Point& b, const Point& c) {
   // Shewchuk's bound for the simple filter (differences rounded too).
   const double bound = (3.0 * kEps + 16.0 * kEps * kEps) * (std::fabs(l) + std::fabs(r));
   if (det > bound || -det > bound) return sign_of(det);
+  // One difference exactly zero (axis-parallel pieces, common in the
+  // quadtree constructions): the sign is a product of two comparisons.
+  if (b.x == a.x) return -cmp(b.y, a.y) * cmp(c.x, a.x);
+  if (b.y == a.y) return cmp(b.x, a.x) * cmp(c.y, a.y);
+  if (c.x == a.x) return cmp(b.x, a.x) * cmp(c.y, a.y);
+  if (c.y == a.y) return -cmp(b.y, a.y) * cmp(c.x, a.x);
   double bx, by, cx, cy;
   if (exact_diff(b.x, a.x, bx) && exact_diff(b.y, a.y, by) && exact_diff(c.x, a.x, cx) &&
       exact_diff(c.y, a.y, cy)) {
@@ -87,6 +172,9 @@ int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d) {
   const double v = l + r;
   const double bound = (3.0 * kEps + 16.0 * kEps * kEps) * (std::fabs(l) + std::fabs(r));
   if (std::isfinite(v) && (v > bound || -v > bound)) return sign_of(v);
+  // One product exactly zero: the sign of the other, from comparisons.
+  if (a.x == b.x || c.x == d.x) return cmp(a.y, b.y) * cmp(c.y, d.y);
+  if (a.y == b.y || c.y == d.y) return cmp(a.x, b.x) * cmp(c.x, d.x);
   double ux, uy, vx, vy;
   if (exact_diff(a.x, b.x, ux) && exact_diff(a.y, b.y, uy) && exact_diff(c.x, d.x, vx) &&
       exact_diff(c.y, d.y, vy)) {

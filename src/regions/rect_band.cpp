@@ -286,6 +286,20 @@ class RectilinearBand {
   void straight_region(Run& r, const Item& it);
   void transition_region(Run& r, const Item& it, bool probe);
   void plain_columns(Run& r);
+  // The local search, remembered per region (the probe pass and the final
+  // pass often ask for the same region again).
+  const LocalTriangulation& solve_cached(const LocalRegion& region) {
+    std::string key;
+    key.reserve(region.boundary.size() * 17);
+    for (const RegionVertex& v : region.boundary) {
+      key.append(reinterpret_cast<const char*>(&v.p), sizeof(Point));
+      key.push_back(v.optional ? '1' : '0');
+    }
+    auto it = solved_.find(key);
+    if (it == solved_.end())
+      it = solved_.emplace(std::move(key), triangulate_local_region(region, kVertexRegionGoodEnough)).first;
+    return it->second;
+  }
   void emit(const std::array<Point, 3>& t);
   void use_stair_point(const Point& p, const Point& where);
   std::uint32_t edge_at(const Run& r, double s0, double s1) const;
@@ -341,6 +355,7 @@ class RectilinearBand {
   std::vector<std::size_t> corner_;  // per turning vertex: position among the mandatory points
   std::unordered_map<geometry::PointKey, std::size_t, geometry::PointKeyHash> stair_index_;
   std::vector<std::uint8_t> stair_used_;
+  std::unordered_map<std::string, LocalTriangulation> solved_;
   BandResult out_;
 };
 
@@ -465,11 +480,11 @@ void RectilinearBand::solve_region(const Builder& build, const Point& where, Run
     return midpoints_last && m == SideMidpoint::optional ? SideMidpoint::none : m;
   };
   VertexRegion region = build(plain(in_offer), plain(out_offer));
-  LocalTriangulation lt = triangulate_local_region(region.region, kVertexRegionGoodEnough);
+  LocalTriangulation lt = solve_cached(region.region);
   if (lt.min_angle < kVertexRegionGoodEnough &&
       (in_offer == SideMidpoint::optional || out_offer == SideMidpoint::optional)) {
     VertexRegion r2 = build(in_offer, out_offer);
-    LocalTriangulation l2 = triangulate_local_region(r2.region, kVertexRegionGoodEnough);
+    LocalTriangulation l2 = solve_cached(r2.region);
     if (l2.min_angle > lt.min_angle) {
       region = std::move(r2);
       lt = std::move(l2);

@@ -85,7 +85,7 @@ VertexRegion transition_block(const Point& t, double base, const std::vector<Reg
 
 // The smallest angle the vertex regions must reach (else the search goes on
 // to interior points).
-constexpr double kVertexRegionGoodEnough = 30.0;
+constexpr double kVertexRegionGoodEnough = 26.5;
 
 // Triangulates the band of a rectilinear ring. Throws MeshingError with the
 // location if the staircase is not the offset ring, or a vertex region has
