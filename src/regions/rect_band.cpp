@@ -288,16 +288,25 @@ class RectilinearBand {
   void plain_columns(Run& r);
   // The local search, remembered per region (the probe pass and the final
   // pass often ask for the same region again).
-  const LocalTriangulation& solve_cached(const LocalRegion& region) {
-    std::string key;
-    key.reserve(region.boundary.size() * 17);
+  // `interior`: may the search use an interior point?
+  const LocalTriangulation& solve_cached(const LocalRegion& region, bool interior) {
+    std::string key(1, interior ? 'i' : 'b');
+    key.reserve(region.boundary.size() * 17 + 1);
     for (const RegionVertex& v : region.boundary) {
       key.append(reinterpret_cast<const char*>(&v.p), sizeof(Point));
       key.push_back(v.optional ? '1' : '0');
     }
     auto it = solved_.find(key);
-    if (it == solved_.end())
-      it = solved_.emplace(std::move(key), triangulate_local_region(region, kVertexRegionGoodEnough)).first;
+    if (it == solved_.end()) {
+      LocalTriangulation t;
+      if (interior) {
+        t = triangulate_local_region(region, kVertexRegionGoodEnough);
+      } else {
+        LocalRegion boundary_only{region.boundary, {}};
+        t = triangulate_local_region(boundary_only, kVertexRegionGoodEnough);
+      }
+      it = solved_.emplace(std::move(key), std::move(t)).first;
+    }
     return it->second;
   }
   void emit(const std::array<Point, 3>& t);
@@ -479,15 +488,26 @@ void RectilinearBand::solve_region(const Builder& build, const Point& where, Run
   auto plain = [&](SideMidpoint m) {
     return midpoints_last && m == SideMidpoint::optional ? SideMidpoint::none : m;
   };
+  const bool offers = midpoints_last && (in_offer == SideMidpoint::optional || out_offer == SideMidpoint::optional);
+  // Without the offered midpoints: first on the boundary points alone (the
+  // interior search is the expensive part), then with the midpoints, and
+  // only if neither is good enough, the full search without them.
   VertexRegion region = build(plain(in_offer), plain(out_offer));
-  LocalTriangulation lt = solve_cached(region.region);
-  if (lt.min_angle < kVertexRegionGoodEnough &&
-      (in_offer == SideMidpoint::optional || out_offer == SideMidpoint::optional)) {
+  LocalTriangulation lt = solve_cached(region.region, !offers);
+  if (offers && lt.min_angle < kVertexRegionGoodEnough) {
     VertexRegion r2 = build(in_offer, out_offer);
-    LocalTriangulation l2 = solve_cached(r2.region);
+    LocalTriangulation l2 = solve_cached(r2.region, true);
     if (l2.min_angle > lt.min_angle) {
       region = std::move(r2);
       lt = std::move(l2);
+    }
+    if (lt.min_angle < kVertexRegionGoodEnough) {
+      VertexRegion r3 = build(plain(in_offer), plain(out_offer));
+      LocalTriangulation l3 = solve_cached(r3.region, true);
+      if (l3.min_angle > lt.min_angle) {
+        region = std::move(r3);
+        lt = std::move(l3);
+      }
     }
   }
   if (probe) {
