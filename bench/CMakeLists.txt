@@ -29,3 +29,26 @@ add_executable(nicemesh_mesh_digest mesh_digest.cpp)
 set_target_properties(nicemesh_mesh_digest PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_options(nicemesh_mesh_digest PRIVATE ${NICEMESH_WARNINGS})
 target_link_libraries(nicemesh_mesh_digest PRIVATE nicemesh_bench_domain nicemesh PkgConfig::GMPXX)
+
+# nicemesh vs CGAL's 2D Delaunay mesher (triangle counts and throughput).
+# Optional twice over: only with -DNICEMESH_WITH_CGAL=ON (tools/bench-cgal.sh
+# sets it) and only if CGAL is installed (libcgal-dev); otherwise skipped, so
+# a machine without CGAL (CI) configures and builds as before.
+if(NICEMESH_WITH_CGAL)
+  find_package(CGAL QUIET)
+  if(CGAL_FOUND)
+    add_executable(nicemesh_cgal_compare cgal_compare.cpp)
+    set_target_properties(nicemesh_cgal_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    target_include_directories(nicemesh_cgal_compare PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    # CGAL's headers are included as SYSTEM headers (the imported target
+    # CGAL::CGAL marks its include directories so), which keeps our
+    # -Werror from failing on warnings inside CGAL; our own code in this
+    # file still gets the full warning set.
+    target_compile_options(nicemesh_cgal_compare PRIVATE ${NICEMESH_WARNINGS})
+    target_compile_definitions(nicemesh_cgal_compare PRIVATE NICEMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(nicemesh_cgal_compare PRIVATE nicemesh_bench_domain nicemesh CGAL::CGAL
+                          PkgConfig::GMPXX nlohmann_json::nlohmann_json)
+  else()
+    message(STATUS "CGAL not found: nicemesh_cgal_compare is not built (apt-get install libcgal-dev)")
+  endif()
+endif()
