@@ -25,6 +25,7 @@
 #include <nicemesh/nicemesh.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gen/rectilinear_gen.hpp"
@@ -144,6 +145,14 @@ std::vector<Case> fixed_cases() {
   std::vector<Case> cases;
   for (Family f : nicemesh::testgen::all_families())
     for (std::uint64_t seed = 0; seed < 10; ++seed) cases.push_back({f, seed});
+  // Regression cases from long runs: each failed once (a side midpoint two
+  // transition regions both needed was decided by the first alone).
+  const std::pair<Family, std::uint64_t> regressions[] = {
+      {Family::comb, 501},     {Family::comb, 2044},   {Family::letter, 2003},
+      {Family::letter, 2008},  {Family::letter, 2034}, {Family::letter, 2099},
+      {Family::letter, 2122},  {Family::random_orthogonal, 2058}, {Family::random_orthogonal, 2108},
+      {Family::spiral, 2041},  {Family::spiral, 2104}, {Family::spiral, 2134}};
+  for (const auto& [f, seed] : regressions) cases.push_back({f, seed});
   return cases;
 }
 

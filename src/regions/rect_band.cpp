@@ -365,6 +365,7 @@ class RectilinearBand {
   std::unordered_map<geometry::PointKey, std::size_t, geometry::PointKeyHash> stair_index_;
   std::vector<std::uint8_t> stair_used_;
   std::unordered_map<std::string, LocalTriangulation> solved_;
+  std::size_t wants_changed_ = 0;  // side midpoints newly wanted in a probe pass
   BandResult out_;
 };
 
@@ -518,7 +519,9 @@ void RectilinearBand::solve_region(const Builder& build, const Point& where, Run
       if (idx < 0 || !lt.used.size() || !lt.used[static_cast<std::size_t>(idx)]) return;
       if (piece < 0 || static_cast<std::size_t>(piece) >= r.plain.size() || r.plain[static_cast<std::size_t>(piece)])
         return;
-      r.side_mid[static_cast<std::size_t>(k)] = 1;
+      std::uint8_t& st = r.side_mid[static_cast<std::size_t>(k)];
+      if (st != 1) ++wants_changed_;
+      st = 1;
     };
     if (lt.min_angle >= 0) {
       want(*in_run, left_k, true, region.in_mid);
@@ -758,10 +761,19 @@ BandResult RectilinearBand::run() {
     runs[q].b = turning[(q + 1) % turning.size()];
     plan_run(runs[q]);
   }
-  for (bool probe : {true, false})
+  // Probe the transitions until the midpoints they want settle (a midpoint
+  // one of them requires can make its neighbour want its other side's),
+  // then solve them for real.
+  for (int pass = 0; pass < 8; ++pass) {
+    wants_changed_ = 0;
     for (Run& r : runs)
       for (const Item& it : r.items)
-        if (it.vertex == SIZE_MAX) transition_region(r, it, probe);
+        if (it.vertex == SIZE_MAX) transition_region(r, it, true);
+    if (wants_changed_ == 0) break;
+  }
+  for (Run& r : runs)
+    for (const Item& it : r.items)
+      if (it.vertex == SIZE_MAX) transition_region(r, it, false);
   for (std::size_t q = 0; q < runs.size(); ++q) {
     turning_region(runs[q].a, runs[(q + runs.size() - 1) % runs.size()], runs[q]);
     for (const Item& it : runs[q].items)
