@@ -5,7 +5,7 @@
 // closed cell keeps a clearance of at least alpha * g from the boundary
 // (g its side). Interior cells are triangulated by the square templates
 // (mesh/); everything else inside the domain is the *band* of some ring: the
-// region between the ring and its staircase, triangulated by regions/band.
+// region between the ring and its staircase, triangulated by regions/rect_band.
 #pragma once
 
 #include "quadtree/refine.hpp"
