@@ -9,11 +9,15 @@
 
 namespace nicemesh::geometry {
 
+// Is (a, b, c) counter-clockwise with no obtuse angle? (exact)
+inline bool nice_triangle(const Point& a, const Point& b, const Point& c) {
+  return orient2d(a, b, c) > 0 && dot_sign(a, b, c) >= 0 && dot_sign(b, c, a) >= 0 && dot_sign(c, a, b) >= 0;
+}
+
 // Smallest angle (degrees) of (a, b, c) if it is counter-clockwise and has no
 // obtuse angle (both exact), else -1.
 inline double nice_min_angle(const Point& a, const Point& b, const Point& c) {
-  if (orient2d(a, b, c) <= 0) return -1;
-  if (dot_sign(a, b, c) < 0 || dot_sign(b, c, a) < 0 || dot_sign(c, a, b) < 0) return -1;
+  if (!nice_triangle(a, b, c)) return -1;
   const double x = angle_deg(a, b, c), y = angle_deg(b, c, a);
   return std::min({x, y, 180.0 - x - y});
 }

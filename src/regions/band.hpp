@@ -23,7 +23,6 @@ struct BandResult {
   std::vector<RingPiece> ring_pieces;
   // Optional staircase midpoints the band used: (interior leaf, side).
   std::vector<std::pair<std::uint32_t, int>> used_midpoints;
-  double min_angle_deg = 0;
 };
 
 }  // namespace nicemesh::regions

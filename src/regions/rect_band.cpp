@@ -28,6 +28,13 @@ Point project(const Point& on, const Point& dir, const Point& q) {
 Point mid(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 Point left_normal(const Point& t) { return {-t.y, t.x}; }
 bool strictly_between(double a, double x, double b) { return (a < x && x < b) || (b < x && x < a); }
+// A point given by its position along the direction t and along t's left
+// normal (both exact: the coordinates are these or their negatives).
+Point world(const Point& t, double s, double u) {
+  if (t.x != 0) return {s * t.x, u * t.x};
+  return {-u * t.y, s * t.y};
+}
+
 Point unit_axis(const Point& a, const Point& b) {
   if (a.x == b.x) return {0, b.y > a.y ? 1.0 : -1.0};
   return {b.x > a.x ? 1.0 : -1.0, 0};
@@ -66,8 +73,6 @@ VertexRegion convex_vertex_rectangle(const VertexFrame& f) {
   push(r, b, false, RegionSide::in_edge);
   push(r, mid(b, f.v), true, RegionSide::in_edge);
   r.region.interior_candidates = {mid(f.v, f.s)};
-  r.out_end = a;
-  r.in_end = b;
   return r;
 }
 
@@ -136,8 +141,6 @@ VertexRegion reflex_vertex_block(const VertexFrame& f, const std::vector<RegionV
       if (a != 0 || b != 0) c.push_back(add(add(f.v, f.t_out, a * g / 4), n_out, b * g / 4));
   if (along(centre, f.t_out) < along(f.v, f.t_out)) c.push_back(project(f.v, f.t_out, centre));
   if (along(centre, f.t_in) > along(f.v, f.t_in)) c.push_back(project(f.v, f.t_in, centre));
-  r.out_end = a;
-  r.in_end = d;
   return r;
 }
 
@@ -160,8 +163,6 @@ VertexRegion straight_vertex_block(const VertexFrame& f, const std::vector<Regio
   const Point foot = project(f.v, f.t_out, top_mid);
   r.region.interior_candidates = {mid(f.v, top_mid), mid(f.v, far_in), mid(f.v, far_out), mid(foot, top_mid),
                                   mid(mid(d, f.v), mid(far_in, top_mid)), mid(mid(f.v, a), mid(top_mid, far_out))};
-  r.out_end = a;
-  r.in_end = d;
   return r;
 }
 
@@ -169,14 +170,13 @@ VertexRegion transition_block(const Point& t, double base, const std::vector<Reg
                               SideMidpoint left, SideMidpoint right) {
   const Point n = left_normal(t);
   auto s_of = [&](const Point& p) { return along(p, t); };
-  auto on_line = [&](double s) { return t.x != 0 ? Point{s * t.x, base * t.x} : Point{-base * t.y, s * t.y}; };
   std::vector<Point> chain;  // the mandatory staircase points
   for (const RegionVertex& v : stair)
     if (!v.optional) chain.push_back(v.p);
   const Point& top0 = chain.front();
   const Point& top1 = chain.back();
   const double s0 = s_of(top0), s1 = s_of(top1);
-  const Point b0 = on_line(s0), b1 = on_line(s1);
+  const Point b0 = world(t, s0, base), b1 = world(t, s1, base);
   VertexRegion r;
   push(r, b0, false, RegionSide::out_edge);
   // Optional points on the ring line: feet of the staircase points and
@@ -191,16 +191,16 @@ VertexRegion transition_block(const Point& t, double base, const std::vector<Reg
   std::sort(feet.begin(), feet.end());
   feet.erase(std::unique(feet.begin(), feet.end()), feet.end());
   for (double s : feet)
-    if (s > s0 && s < s1) push(r, on_line(s), true, RegionSide::out_edge);
+    if (s > s0 && s < s1) push(r, world(t, s, base), true, RegionSide::out_edge);
   push(r, b1, false, RegionSide::out_column);
   side_midpoint(r, right, mid(b1, top1), RegionSide::out_column);
   for (std::size_t k = stair.size() - 1; k > 0; --k) push(r, stair[k].p, stair[k].optional, RegionSide::staircase);
   push(r, top0, false, RegionSide::in_column);
   side_midpoint(r, left, mid(top0, b0), RegionSide::in_column);
   // Interior candidates: quarter points of every column at quarter depths
-  // and at the depths of the other columns.
-  // Heights are positions along n: those of the staircase points exactly
-  // (a point level with a staircase corner makes exact right angles).
+  // and at the depths of the other columns, those taken exactly from the
+  // staircase points (a point level with a staircase corner makes exact
+  // right angles).
   std::vector<double> levels;
   for (const Point& p : chain) levels.push_back(along(p, n));
   auto& cand = r.region.interior_candidates;
@@ -215,24 +215,12 @@ VertexRegion transition_block(const Point& t, double base, const std::vector<Reg
         us.push_back((e + top) / 2);
       }
     for (int k = 0; k <= 4; ++k)
-      for (double u : us) {
-        const double s = a + (b - a) * k / 4;
-        cand.push_back(t.x != 0 ? Point{s * t.x, u * t.x} : Point{-u * t.y, s * t.y});
-      }
+      for (double u : us) cand.push_back(world(t, a + (b - a) * k / 4, u));
   }
-  r.out_end = b1;
-  r.in_end = b0;
   return r;
 }
 
 namespace {
-
-// A point given by its position along the direction t and along t's left
-// normal (both exact: the coordinates are these or their negatives).
-Point world(const Point& t, double s, double u) {
-  if (t.x != 0) return {s * t.x, u * t.x};
-  return {-u * t.y, s * t.y};
-}
 
 class RectilinearBand {
  public:
@@ -463,9 +451,10 @@ void RectilinearBand::use_stair_point(const Point& p, const Point& where) {
 }
 
 void RectilinearBand::emit(const std::array<Point, 3>& t) {
-  const double q = geometry::nice_min_angle(t[0], t[1], t[2]);
-  if (q < 0) fail("internal: a band template made an obtuse or inverted triangle", t[0]);
-  out_.min_angle_deg = std::min(out_.min_angle_deg, q);
+  // The angle bound is checked once on the whole mesh (api.cpp); here only
+  // what a template must never produce.
+  if (!geometry::nice_triangle(t[0], t[1], t[2]))
+    fail("internal: a band template made an obtuse or inverted triangle", t[0]);
   out_.triangles.push_back(t);
 }
 
@@ -747,7 +736,6 @@ void RectilinearBand::plain_columns(Run& r) {
 }
 
 BandResult RectilinearBand::run() {
-  out_.min_angle_deg = 180;
   read_ring();
   read_staircase();
   match_corners();

@@ -57,7 +57,6 @@ enum class RegionSide : std::uint8_t { in_edge, out_edge, in_column, out_column,
 struct VertexRegion {
   LocalRegion region;
   std::vector<RegionSide> side;  // per boundary vertex: the side from it to the next
-  Point in_end, out_end;         // where the region ends on the incoming / outgoing edge
   std::int64_t in_mid = -1, out_mid = -1;  // boundary index of the side midpoints, if offered
 };
 
