@@ -390,10 +390,7 @@ Classification Classifier::run() {
       if (!to_split.empty()) break;
     }
     if (!matched) {
-      if (to_split.empty()) throw MeshingError("internal: staircase matching does not settle");
-      for (std::uint32_t c : to_split)
-        if (qt_.is_leaf(c)) ft_.split(c);
-      ft_.refine();
+      if (!split_all(to_split)) throw MeshingError("internal: staircase matching does not settle");
       continue;
     }
     Classification result;
