@@ -100,14 +100,6 @@ Result mesh(const Domain& domain, const Options& options) {
   const detail::Boundary boundary(vd);
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
-  // A 7 x 7 uniform block at every vertex: the vertex regions of rect_band
-  // (up to 2 cells from the vertex) then never meet a change of cell size.
-  ro.vertex_block = 3;
-  // Features are "seen" within 1.5 cell sides (not 2): 3.5 times fewer
-  // triangles on the examples, and every suite (census, 72 fixed seeds,
-  // 10,000 generated domains, CG:SHOP) still meshes. The cached inside test
-  // of refine.cpp needs reach >= sqrt(2).
-  ro.reach = 1.5;
   quadtree::FeatureTree tree(boundary, ro);
   tree.refine();
   clock.lap("quadtree");

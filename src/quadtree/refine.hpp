@@ -21,10 +21,13 @@ struct RefineOptions {
   // lists hold the edges and vertices meeting the cell grown by reach * g on
   // every side. Split rules look at that neighbourhood, which gives the
   // clearance between non-adjacent features that the boundary bands need.
-  double reach = 2.0;
+  // 1.5 rather than 2 makes 1.5-3.5 times fewer triangles and every suite
+  // still meshes; the cached inside test of refine.cpp needs reach >= sqrt(2).
+  double reach = 1.5;
   // Half-width, in cells, of the uniform block of equal cells around every
-  // input vertex (2 -> a 5 x 5 block).
-  int vertex_block = 2;
+  // input vertex (3 -> a 7 x 7 block): the vertex regions of rect_band (up to
+  // 2 cells from the vertex) then never meet a change of cell size.
+  int vertex_block = 3;
 };
 
 enum class CentreStatus : std::int8_t { unknown, inside, outside, on_boundary };
