@@ -2,9 +2,11 @@
 //
 // Every decision that can change topology (which side, inside or out, obtuse
 // or not) goes through these. Each one evaluates in double with a forward
-// error bound first and falls back to exact rational arithmetic (GMP) only
-// when the sign is not certain, so the answer is always the exact sign of the
-// expression on the given doubles.
+// error bound first; when the sign is not certain, exact shortcuts (a zero
+// coordinate difference), an error-free evaluation (dyadic points with few
+// significant bits, the quadtree's), floating-point expansions, and GMP out
+// of the expansions' range decide in turn, so the answer is always the exact
+// sign of the expression on the given doubles.
 #pragma once
 
 #include <nicemesh/nicemesh.hpp>

@@ -1,6 +1,6 @@
 // The exact predicates against GMP on inputs built to be (nearly)
 // degenerate, where the floating-point filter cannot decide and the exact
-// stages (axis shortcuts, error-free differences, expansions) must.
+// stages (axis shortcuts, error-free fast path, expansions, GMP) must.
 #include "geometry/predicates.hpp"
 
 #include <gmpxx.h>
