@@ -121,6 +121,13 @@ struct CheckReport {
   std::size_t triangles = 0;
   double min_angle_deg = 0;
   double max_angle_deg = 0;
+  // Mesh vertices on the domain boundary that are not exactly on their input
+  // segment but were accepted by the documented boundary tolerance (rounded
+  // Steiner points on slanted segments; see src/check/checker.cpp), and the
+  // largest distance of such a vertex to its segment (floating point, for
+  // reporting; 0 when every boundary vertex is exactly on its segment).
+  std::size_t boundary_vertices_off_segment = 0;
+  double max_boundary_offset = 0;
   // Human-readable findings, each naming triangles/vertices/segments by index.
   std::vector<std::string> problems;
   bool ok() const { return valid && non_obtuse; }

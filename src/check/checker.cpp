@@ -23,11 +23,51 @@
 // side) and not on the boundary, or the vertex's own triangles would overlap
 // the edge's two triangles. Input vertices are checked to be mesh vertices
 // by exact coordinate equality.
+//
+// The boundary tolerance (rounded Steiner points on slanted segments). A
+// point a + t (b - a) on a slanted segment is usually not a pair of doubles
+// (src/geometry/segment_point.hpp); rounded, it lies a few ulps off the
+// segment. So in (c) a mesh vertex p that is not exactly on segment a->b
+// (the exact on_segment test comes first) is still accepted as on it when,
+// decided exactly,
+//   (1) p lies strictly inside the segment's slab: (p - a).(b - a) > 0 and
+//       (p - b).(a - b) > 0, and
+//   (2) its distance to the line ab is at most
+//         delta(a, b) = 4 ulp(M),  M = max(|a.x|, |a.y|, |b.x|, |b.y|),
+//       i.e. cross(b - a, p - a)^2 <= delta^2 |b - a|^2 in rationals.
+// (Rounding a.x + t * (b.x - a.x) in double errs by at most 2.5 ulp(M) per
+// coordinate, so at most 3.6 ulp(M) from the line: delta covers every
+// correctly computed rounded point.) The tolerance is symmetric: a vertex a
+// few ulps outside the domain is accepted like one a few ulps inside, since
+// rounding to nearest falls on either side and neither side is more wrong;
+// a one-sided rule would force the engine to round directionally and would
+// not make the cover exact anyway. Input vertices must still be mesh
+// vertices exactly, and every unmatched edge must still advance strictly
+// towards b. What the argument above then proves: the triangles cover
+// exactly (each point once; nothing else) the polygon P' whose boundary is
+// the chain of unmatched edges, i.e. the input boundary with each segment
+// replaced by the mesh's boundary vertices on it. Every edge of P' lies in
+// its segment's slab within delta of the segment, so P' lies within delta of
+// the input boundary, and P' is the input boundary itself when
+// boundary_vertices_off_segment is 0. Precisely, the number of triangles
+// over p is the winding number of P' around p; moving every vertex of P'
+// straight to its segment never sweeps over a point farther than delta from
+// the input boundary, so there the cover is exactly the domain's. Inside
+// that delta band, P' is simple unless chains of two segments cross, which
+// needs two parts of the input boundary within 2 delta of each other (in
+// practice: a rounded vertex within a few ulps of a corner); this checker
+// does not test for such a crossing, where triangles could overlap by an
+// ulp-sized sliver. G2 (non-obtuse) and everything else are decided exactly
+// on the written coordinates, rounded vertices included. CheckReport counts
+// the vertices accepted by the tolerance only (boundary_vertices_off_segment)
+// and their largest distance to the segment (max_boundary_offset).
+//
 // The total area is still compared in long double against the exact domain
-// area, with a rigorous error bound, only as a sanity check of the checker
-// itself; it runs in linear time like the rest (4 million triangles check in
-// a few seconds), whereas an exact rational area sum would cost microseconds
-// per triangle.
+// area, with a rigorous error bound (plus 2 delta |b - a| per segment that
+// has rounded vertices: the chain is monotone along the segment and within
+// delta of it), only as a sanity check of the checker itself; it runs in
+// linear time like the rest (4 million triangles check in a few seconds),
+// whereas an exact rational area sum would cost microseconds per triangle.
 #include <gmpxx.h>
 
 #include <algorithm>
@@ -107,6 +147,39 @@ std::string triangle_name(std::size_t t, const std::array<std::uint32_t, 3>& tri
 struct HalfEdge {
   std::uint32_t from, to, triangle;
 };
+
+// delta(a, b) of the boundary tolerance: 4 ulp of the largest coordinate
+// magnitude of the segment's ends (a power of two, so exact).
+double boundary_tolerance(const Point& a, const Point& b) {
+  const double largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = f 2^exponent, f in [0.5, 1)
+  const double ulp = std::max(std::ldexp(1.0, exponent - 53), std::numeric_limits<double>::denorm_min());
+  return 4 * ulp;
+}
+
+// Where a point off the exact segment stands relative to the tolerance.
+struct OffsetTest {
+  bool in_slab = false;   // strictly between the perpendiculars at a and b
+  bool accepted = false;  // in the slab and within delta of the line ab
+  double offset = 0;      // distance to the line ab (floating point)
+};
+
+// Exact except for `offset`: conditions (1) and (2) of the comment on top.
+OffsetTest test_offset(const Point& p, const Point& a, const Point& b, double delta) {
+  OffsetTest result;
+  result.in_slab = geometry::dot_sign4(p, a, b, a) > 0 && geometry::dot_sign4(p, b, a, b) > 0;
+  if (!result.in_slab) return result;
+  const mpq_class dx = mpq_class(b.x) - mpq_class(a.x), dy = mpq_class(b.y) - mpq_class(a.y);
+  const mpq_class cross = dx * (mpq_class(p.y) - mpq_class(a.y)) - dy * (mpq_class(p.x) - mpq_class(a.x));
+  const mpq_class length_squared = dx * dx + dy * dy;
+  const mpq_class cross_squared = cross * cross;
+  const mpq_class delta_squared = mpq_class(delta) * mpq_class(delta);
+  result.accepted = cross_squared <= delta_squared * length_squared;
+  const mpq_class offset_squared = cross_squared / length_squared;
+  result.offset = std::sqrt(offset_squared.get_d());
+  return result;
+}
 
 }  // namespace
 
@@ -235,6 +308,9 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
             [](const HalfEdge& l, const HalfEdge& r) { return l.from < r.from; });
   std::vector<char> chained(unmatched.size(), 0);
   std::vector<std::uint32_t> segment_of_unmatched(unmatched.size(), 0);
+  std::vector<char> off_segment(num_vertices, 0);  // accepted by the tolerance only
+  // Per segment with vertices off it: delta(a, b) * |b - a| (area check).
+  long double off_segment_area_slack = 0;
   for (std::uint32_t s = 0; s < valid_domain.segments.size(); ++s) {
     const Segment& segment = valid_domain.segments[s];
     const Point& a = valid_domain.points[segment.a];
@@ -246,11 +322,14 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
       problems.add(name + " cannot be covered: an end is not a mesh vertex");
       continue;
     }
+    const double delta = boundary_tolerance(a, b);
+    bool segment_has_off_vertices = false;
     while (!(vertices[current] == b)) {
-      auto it = std::lower_bound(unmatched.begin(), unmatched.end(), current,
-                                 [](const HalfEdge& e, std::uint32_t v) { return e.from < v; });
+      const auto first = std::lower_bound(unmatched.begin(), unmatched.end(), current,
+                                          [](const HalfEdge& e, std::uint32_t v) { return e.from < v; });
       std::size_t next = unmatched.size();
-      for (; it != unmatched.end() && it->from == current; ++it) {
+      // Exact path first: an unmatched edge to a vertex on the segment.
+      for (auto it = first; it != unmatched.end() && it->from == current; ++it) {
         const std::size_t i = static_cast<std::size_t>(it - unmatched.begin());
         const Point& to = vertices[it->to];
         if (!chained[i] && geometry::on_segment(to, a, b) &&
@@ -259,14 +338,50 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
           break;
         }
       }
+      // Then the tolerance for a rounded vertex; remember the nearest one
+      // beyond it for the message.
+      OffsetTest nearest_rejected;
+      std::uint32_t nearest_rejected_vertex = kMissing;
+      for (auto it = first; next == unmatched.size() && it != unmatched.end() && it->from == current; ++it) {
+        const std::size_t i = static_cast<std::size_t>(it - unmatched.begin());
+        const Point& to = vertices[it->to];
+        // (Not on the segment: the exact loop would have taken it.)
+        if (chained[i] || geometry::dot_sign4(to, vertices[current], b, a) <= 0) continue;
+        const OffsetTest offset = test_offset(to, a, b, delta);
+        if (offset.accepted) {
+          next = i;
+          if (!off_segment[it->to]) {
+            off_segment[it->to] = 1;
+            ++report.boundary_vertices_off_segment;
+            report.max_boundary_offset = std::max(report.max_boundary_offset, offset.offset);
+          }
+          segment_has_off_vertices = true;
+        } else if (offset.in_slab &&
+                   (nearest_rejected_vertex == kMissing || offset.offset < nearest_rejected.offset)) {
+          nearest_rejected = offset;
+          nearest_rejected_vertex = it->to;
+        }
+      }
       if (next == unmatched.size()) {
+        std::string hint;
+        if (nearest_rejected_vertex != kMissing) {
+          char buffer[160];
+          std::snprintf(buffer, sizeof buffer, " is %.3g off the segment, more than the tolerance %.3g",
+                        nearest_rejected.offset, delta);
+          hint = "; the boundary edge to " + at(nearest_rejected_vertex) + buffer;
+        }
         problems.add(name + " is not covered by boundary edges of the mesh after " + at(current) +
-                     " (a gap, a triangle on the wrong side, or triangles on both sides)");
+                     " (a gap, a triangle on the wrong side, or triangles on both sides)" + hint);
         break;
       }
       chained[next] = 1;
       segment_of_unmatched[next] = s;
       current = unmatched[next].to;
+    }
+    if (segment_has_off_vertices) {
+      const long double length =
+          std::hypot(static_cast<long double>(b.x) - a.x, static_cast<long double>(b.y) - a.y);
+      off_segment_area_slack += static_cast<long double>(delta) * length;
     }
   }
   for (std::size_t i = 0; i < unmatched.size(); ++i) {
@@ -337,7 +452,8 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
     const long double exact = twice_domain_area.get_d();
     const long double bound =
         2 * (8 * unit * magnitude + (static_cast<long double>(mesh.triangles.size()) + 4) * unit * abs_sum) +
-        std::fabs(exact) * std::numeric_limits<double>::epsilon();
+        std::fabs(exact) * std::numeric_limits<double>::epsilon() +
+        4 * off_segment_area_slack;  // twice the area, and a factor 2 for rounding
     if (std::fabs(sum - exact) > bound) {
       char buffer[160];
       std::snprintf(buffer, sizeof buffer, "total triangle area %.17Lg differs from the domain area %.17Lg",

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
 
 namespace nicemesh {
 namespace {
@@ -84,6 +85,8 @@ TEST(Checker, RefinedGridWithSplitSegmentsPasses) {
   const CheckReport report = check(square_domain(), grid_square(64));
   EXPECT_TRUE(report.ok()) << all_problems(report);
   EXPECT_EQ(report.triangles, 2u * 64 * 64);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 0u);
+  EXPECT_EQ(report.max_boundary_offset, 0.0);
 }
 
 TEST(Checker, AnnulusWithHolePasses) {
@@ -192,12 +195,132 @@ TEST(Checker, DetectsUncoveredSegment) {
   EXPECT_TRUE(mentions(report, "vertex 3 (0, 2) is used by no triangle")) << all_problems(report);
 }
 
-TEST(Checker, BoundaryVertexOneUlpOffTheSegmentIsDetected) {
+TEST(Checker, BoundaryVertexOffTheSegmentBeyondTheToleranceIsDetected) {
+  // (1, 0) moved into the square. By the smallest subnormal it is within the
+  // boundary tolerance (4 ulp(2) = 2^-49) and accepted; by 1e-12 it is not.
   Mesh mesh = grid_square(2);
-  mesh.vertices[1].y = std::nextafter(0.0, 1.0);  // (1, 0) moved into the square
-  const CheckReport report = check(square_domain(), mesh);
+  mesh.vertices[1].y = std::nextafter(0.0, 1.0);
+  CheckReport report = check(square_domain(), mesh);
+  EXPECT_TRUE(report.valid) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 1u);
+
+  mesh.vertices[1].y = 1e-12;
+  report = check(square_domain(), mesh);
   EXPECT_FALSE(report.valid);
   EXPECT_TRUE(mentions(report, "is not covered")) << all_problems(report);
+  EXPECT_TRUE(mentions(report, "more than the tolerance")) << all_problems(report);
+}
+
+// --- The boundary tolerance for rounded vertices on slanted segments.
+
+// The right triangle (0, 0), (1, 0), (0, 3) with the slanted side
+// (1, 0) -> (0, 3), and a mesh of it that splits the slanted side at p: the
+// fan (0, 0), (1, 0), p and (0, 0), p, (0, 3).
+const Point kCornerA{0, 0}, kCornerB{1, 0}, kCornerC{0, 3};
+Domain slanted_triangle_domain() { return Domain::from_rings({{kCornerA, kCornerB, kCornerC}}); }
+
+Mesh slanted_triangle_mesh(const Point& p) {
+  Mesh mesh;
+  mesh.vertices = {kCornerA, kCornerB, kCornerC, p};
+  mesh.triangles = {{0, 1, 3}, {0, 3, 2}};
+  mesh.num_input_vertices = 3;
+  return mesh;
+}
+
+// 4 ulp(3) = 2^-49: the tolerance of the slanted side.
+const double kSlantedTolerance = std::ldexp(1.0, -49);
+
+TEST(CheckerBoundaryTolerance, ExactVertexOnASlantedSegmentIsNotOffTheSegment) {
+  const Point middle{0.5, 1.5};  // exactly (B + C) / 2
+  ASSERT_EQ(geometry::orient2d(kCornerB, kCornerC, middle), 0);
+  const CheckReport report = check(slanted_triangle_domain(), slanted_triangle_mesh(middle));
+  EXPECT_TRUE(report.valid) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 0u);
+  EXPECT_EQ(report.max_boundary_offset, 0.0);
+}
+
+TEST(CheckerBoundaryTolerance, VertexOneUlpInsideASlantedSegmentIsAccepted) {
+  const Point inside{std::nextafter(0.5, 0.0), 1.5};
+  ASSERT_GT(geometry::orient2d(kCornerB, kCornerC, inside), 0) << "must be off the segment, inside";
+  const CheckReport report = check(slanted_triangle_domain(), slanted_triangle_mesh(inside));
+  EXPECT_TRUE(report.valid) << all_problems(report);
+  EXPECT_FALSE(mentions(report, "segment")) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 1u);
+  // Moved by (0.5 - x) along x: (0.5 - x) * 3 / sqrt(10) from the line.
+  const double expected = (0.5 - inside.x) * 3 / std::sqrt(10.0);
+  EXPECT_NEAR(report.max_boundary_offset, expected, expected * 1e-12);
+  EXPECT_LE(report.max_boundary_offset, kSlantedTolerance);
+}
+
+TEST(CheckerBoundaryTolerance, RoundedSteinerPointIsAccepted) {
+  // The engine's own rounding (segment_point.hpp); look for a parameter
+  // whose rounded point really is off the segment, on either side.
+  std::size_t off_points = 0;
+  for (int k = 1; k < 40; ++k) {
+    const geometry::SegmentPoint rounded =
+        geometry::point_on_segment(kCornerB, kCornerC, k / 41.0, 0);  // no exact shift allowed
+    if (geometry::orient2d(kCornerB, kCornerC, rounded.p) == 0) continue;
+    ++off_points;
+    EXPECT_FALSE(rounded.exact);
+    const CheckReport report = check(slanted_triangle_domain(), slanted_triangle_mesh(rounded.p));
+    EXPECT_TRUE(report.valid) << "t = " << k << "/41\n" << all_problems(report);
+    EXPECT_EQ(report.boundary_vertices_off_segment, 1u);
+    EXPECT_GT(report.max_boundary_offset, 0.0);
+    EXPECT_LE(report.max_boundary_offset, kSlantedTolerance);
+  }
+  EXPECT_GE(off_points, 5u) << "too few rounded points off the segment to test anything";
+}
+
+TEST(CheckerBoundaryTolerance, ManyRoundedPointsOnOneSegmentAreCountedOnce) {
+  // A fan from (0, 0) over 999 rounded points on the slanted side.
+  Mesh mesh;
+  mesh.vertices = {kCornerA, kCornerB, kCornerC};
+  mesh.num_input_vertices = 3;
+  std::uint32_t previous = 1;
+  std::size_t expected_off = 0;
+  for (int k = 1; k < 1000; ++k) {
+    const Point p = geometry::point_on_segment(kCornerB, kCornerC, k / 1000.0, 0).p;
+    expected_off += geometry::orient2d(kCornerB, kCornerC, p) != 0 ? 1 : 0;
+    mesh.vertices.push_back(p);
+    const auto current = static_cast<std::uint32_t>(mesh.vertices.size() - 1);
+    mesh.triangles.push_back({0, previous, current});
+    previous = current;
+  }
+  mesh.triangles.push_back({0, previous, 2});
+  ASSERT_GT(expected_off, 100u);
+  const CheckReport report = check(slanted_triangle_domain(), mesh);
+  EXPECT_TRUE(report.valid) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, expected_off);
+  EXPECT_LE(report.max_boundary_offset, kSlantedTolerance);
+}
+
+TEST(CheckerBoundaryTolerance, VertexFarOffASlantedSegmentIsRejectedNamingTheSegment) {
+  const Point pushed{0.5 * (1 - 1e-9), 1.5};  // 1e-9 relative: far beyond 2^-49
+  ASSERT_GT(geometry::orient2d(kCornerB, kCornerC, pushed), 0);
+  const CheckReport report = check(slanted_triangle_domain(), slanted_triangle_mesh(pushed));
+  EXPECT_FALSE(report.valid);
+  EXPECT_TRUE(mentions(report, "(1, 0) -> (0, 3) is not covered")) << all_problems(report);
+  EXPECT_TRUE(mentions(report, "more than the tolerance")) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 0u);
+}
+
+TEST(CheckerBoundaryTolerance, VertexOneUlpOutsideASlantedSegmentIsAcceptedToo) {
+  // The tolerance is symmetric: rounding to nearest lands on either side.
+  const Point outside{std::nextafter(0.5, 1.0), 1.5};
+  ASSERT_LT(geometry::orient2d(kCornerB, kCornerC, outside), 0) << "must be off the segment, outside";
+  const CheckReport report = check(slanted_triangle_domain(), slanted_triangle_mesh(outside));
+  EXPECT_TRUE(report.valid) << all_problems(report);
+  EXPECT_EQ(report.boundary_vertices_off_segment, 1u);
+  EXPECT_LE(report.max_boundary_offset, kSlantedTolerance);
+}
+
+TEST(CheckerBoundaryTolerance, InputVerticesMustStillMatchExactly) {
+  // The corner (1, 0) written one ulp off: no tolerance for input vertices.
+  Mesh mesh = slanted_triangle_mesh({0.5, 1.5});
+  mesh.vertices[1].x = std::nextafter(1.0, 2.0);
+  const CheckReport report = check(slanted_triangle_domain(), mesh);
+  EXPECT_FALSE(report.valid);
+  EXPECT_TRUE(mentions(report, "(1, 0) is not a mesh vertex")) << all_problems(report);
 }
 
 TEST(Checker, DetectsWrongBoundaryMarkerAndIndexOutOfRange) {
@@ -285,6 +408,7 @@ TEST(Checker, EarClippedCgshopPolygonsAreValidAndBrokenOnesAreNot) {
     const CheckReport report = check(domain, mesh);
     EXPECT_TRUE(report.valid) << name << "\n" << all_problems(report);
     EXPECT_EQ(report.triangles, ring.size() - 2);
+    EXPECT_EQ(report.boundary_vertices_off_segment, 0u) << name;
 
     Mesh missing = mesh;
     missing.triangles.erase(missing.triangles.begin() +
