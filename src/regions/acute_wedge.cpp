@@ -1,0 +1,281 @@
+#include "regions/acute_wedge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
+
+namespace nicemesh::regions {
+namespace {
+
+constexpr double kInfeasible = std::numeric_limits<double>::infinity();
+
+// Largest parameter shifts along a leg when looking for an exactly
+// representable point, tried in turn: 2^-34 of the leg is far below the
+// planning margin; the larger ones (for long legs in coordinates with many
+// bits: a point a + t (b - a) with t = k / 2^s needs about s more bits than
+// the coordinates) move the point visibly and rely on the exact test.
+constexpr double kLegShifts[] = {0x1p-34, 0x1p-30, 0x1p-26, 0x1p-22};
+
+// Planning keeps every right angle this far (relative to the strip height)
+// from being obtuse, so that the rounding of the final doubles (and the leg
+// shift above) cannot tip it over; the exact test decides in the end.
+constexpr double kMargin = 1e-7;
+
+// The legs in the frame: the left one is x = -left y, the right one
+// x = right y (the tangents of the two parts of the angle at v on either
+// side of its foot on AB; equal for an exactly isosceles cut).
+struct Legs {
+  double left = 0, right = 0;
+};
+
+// world = origin + x ex + y ey, a rotation (right-handed: ex x ey = +1).
+struct Frame {
+  Point origin, ex, ey;
+  Point to_world(double x, double y) const {
+    return {origin.x + x * ex.x + y * ey.x, origin.y + x * ex.y + y * ey.y};
+  }
+};
+
+// Largest cotangent among the angles of the triangle with base [b0, b1] on
+// one line and apex with foot a on a parallel line at distance h; kInfeasible
+// if it is obtuse (or within the margin of it). With p, q the distances of
+// the foot to the base ends, the base angles have cotangents p/h and q/h and
+// the apex angle (h^2 - p q) / (h (p + q)); the smallest angle has the
+// largest cotangent since all lie in (0, 90].
+double strip_triangle_cot(double b0, double b1, double a, double h) {
+  const double p = a - b0, q = b1 - a;
+  if (p < kMargin * h || q < kMargin * h) return kInfeasible;
+  const double apex = h * h - p * q;
+  if (apex < kMargin * h * h) return kInfeasible;
+  return std::max({p / h, q / h, apex / (h * (p + q))});
+}
+
+// Largest cotangent over the strip between the far line (far) and the near
+// line (near) at distance h, triangulated by the strip rule.
+double strip_cot(const std::vector<double>& far, const std::vector<double>& near, double h) {
+  const std::size_t n = far.size() - 1;
+  double worst = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    worst = std::max(worst, strip_triangle_cot(far[k], far[k + 1], near[k], h));
+    if (worst == kInfeasible) return worst;
+  }
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    worst = std::max(worst, strip_triangle_cot(near[k], near[k + 1], far[k + 1], h));
+    if (worst == kInfeasible) return worst;
+  }
+  return worst;
+}
+
+struct StripPlan {
+  double h = 0;
+  std::vector<double> near;  // local x of the near points; the ends on the legs
+  double cot = kInfeasible;
+};
+
+// The near points for height h: ends on the legs, interior ones
+// a blend of the uniform spread and the far intervals' midpoints.
+void place_near(const std::vector<double>& far, double y_far, const Legs& legs, double h, double blend,
+                std::vector<double>& near) {
+  const std::size_t n = far.size() - 1;
+  near.resize(n);
+  const double y_near = y_far - h;
+  near[0] = -y_near * legs.left;
+  near[n - 1] = y_near * legs.right;
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double uniform =
+        near[0] + (near[n - 1] - near[0]) * static_cast<double>(k) / static_cast<double>(n - 1);
+    const double midpoint = 0.5 * (far[k] + far[k + 1]);
+    near[k] = (1 - blend) * uniform + blend * midpoint;
+  }
+}
+
+// The grid of heights below the far line: a geometric range of the far
+// spacing plus the critical height (slightly lowered) beyond which t_0 passes
+// under f_1 (or t_n-1 under f_n-1) and the end triangle turns obtuse.
+std::vector<double> strip_heights(const std::vector<double>& far, double y_far, const Legs& legs, int count) {
+  const std::size_t n = far.size() - 1;
+  const double spacing = (far[n] - far[0]) / static_cast<double>(n);
+  const double h_critical =
+      std::min({y_far, (far[1] - far[0]) / legs.left, (far[n] - far[n - 1]) / legs.right});
+  std::vector<double> heights;
+  for (int i = 0; i < count; ++i) {
+    const double h = spacing * 0.1 * std::pow(60.0, static_cast<double>(i) / (count - 1));
+    if (h < h_critical) heights.push_back(h);
+  }
+  for (const double below : {1e-2, 1e-3, 1e-5}) heights.push_back(h_critical * (1 - below));
+  return heights;
+}
+
+// The best feasible strip for each blend (different blends leave different
+// near lines, which is what the next strip sees), best first.
+std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y_far, const Legs& legs,
+                                        int height_count, int blend_count) {
+  const std::size_t n = far.size() - 1;
+  if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
+  std::vector<StripPlan> best(static_cast<std::size_t>(blend_count));
+  StripPlan trial;
+  for (const double h : strip_heights(far, y_far, legs, height_count)) {
+    for (int b = 0; b < blend_count; ++b) {
+      const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
+      place_near(far, y_far, legs, h, blend, trial.near);
+      const double cot = strip_cot(far, trial.near, h);
+      StripPlan& slot = best[static_cast<std::size_t>(b)];
+      if (cot < slot.cot) {
+        slot.cot = cot;
+        slot.h = h;
+        slot.near = trial.near;
+      }
+    }
+  }
+  std::erase_if(best, [](const StripPlan& p) { return p.cot == kInfeasible; });
+  std::sort(best.begin(), best.end(), [](const StripPlan& a, const StripPlan& b) { return a.cot < b.cot; });
+  return best;
+}
+
+// The worst cotangent of the remaining strips below the far line when each
+// next one is chosen looking `depth` strips ahead (coarse grids); 0 when
+// only the apex triangle is left (its angles off the apex are >= 45).
+double remaining_cot(const std::vector<double>& far, double y_far, const Legs& legs, int depth) {
+  if (far.size() <= 2) return 0;
+  double best = kInfeasible;
+  for (const StripPlan& plan : strips_per_blend(far, y_far, legs, 16, 6)) {
+    if (plan.cot >= best) break;  // sorted: no later plan can do better
+    const double ahead = depth > 0 ? remaining_cot(plan.near, y_far - plan.h, legs, depth - 1) : 0;
+    best = std::min(best, std::max(plan.cot, ahead));
+  }
+  return best;
+}
+
+// Feasible strips below the far line, best first by their own worst angle
+// and that of the strips they leave to the next steps (greedy choice alone
+// lets uneven end gaps grow from strip to strip).
+std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y_far, const Legs& legs) {
+  constexpr int kLookahead = 1;
+  std::vector<StripPlan> plans = strips_per_blend(far, y_far, legs, 48, 11);
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const double ahead = remaining_cot(plans[i].near, y_far - plans[i].h, legs, kLookahead - 1);
+    order.emplace_back(std::max(plans[i].cot, ahead), i);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<StripPlan> sorted;
+  for (const auto& [score, i] : order) sorted.push_back(plans[i]);
+  return sorted;
+}
+
+double dot(const Point& a, const Point& b) { return a.x * b.x + a.y * b.y; }
+Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.y}; }
+
+double min_angle_except(const std::array<Point, 3>& t, const Point& apex) {
+  double worst = 180;
+  for (int i = 0; i < 3; ++i) {
+    if (t[i] == apex) continue;
+    worst = std::min(worst, geometry::angle_deg(t[i], t[(i + 1) % 3], t[(i + 2) % 3]));
+  }
+  return worst;
+}
+
+}  // namespace
+
+AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
+  AcuteWedge failed;
+  failed.exact_on_legs = false;
+  if (ab.size() < 2) return failed;
+  // A proper acute wedge (exact): v off AB and the angle at v below 90.
+  if (geometry::orient2d(v, ab.front(), ab.back()) == 0 ||
+      geometry::dot_sign(v, ab.front(), ab.back()) <= 0) {
+    return failed;
+  }
+  // The frame: v at the origin, AB horizontal above it, so that the strips
+  // lie between lines parallel to AB (up to the rounding of the points on
+  // it) and the far line runs from left (x < 0) to right.
+  std::vector<Point> far_world(ab);
+  Point ex = minus(ab.back(), ab.front());
+  const double base = std::hypot(ex.x, ex.y);
+  ex = {ex.x / base, ex.y / base};
+  if (geometry::orient2d(ab.front(), ab.back(), v) > 0) {  // v on the left of A -> B: go from B to A
+    std::reverse(far_world.begin(), far_world.end());
+    ex = {-ex.x, -ex.y};
+  }
+  const Frame frame{v, ex, {-ex.y, ex.x}};
+  std::vector<double> far(far_world.size());
+  for (std::size_t k = 0; k < far.size(); ++k) {
+    far[k] = dot(minus(far_world[k], v), frame.ex);
+    if (k > 0 && !(far[k] > far[k - 1])) return failed;  // not in order along AB
+  }
+  const Point left_end = far_world.front(), right_end = far_world.back();
+  const double left_height = dot(minus(left_end, v), frame.ey);
+  const double right_height = dot(minus(right_end, v), frame.ey);
+  const double height = 0.5 * (left_height + right_height);
+  const Legs legs{-far.front() / height, far.back() / height};
+  // Strips need the foot of v strictly inside AB (it is, for a cut near
+  // isosceles); a single interval is the triangle v A B itself.
+  if (far.size() > 2 && !(legs.left > 0 && legs.right > 0)) return failed;
+  double y_far = height;
+
+  AcuteWedge out;
+  std::vector<Point> near_world;
+  std::vector<std::array<Point, 3>> strip;
+  while (far.size() > 2) {
+    const std::size_t n = far.size() - 1;
+    const std::vector<StripPlan> plans = candidate_strips(far, y_far, legs);
+    // Realizes a plan with the leg points found with the given shift; true
+    // if every strip triangle is nice on the final doubles (and, when asked,
+    // both leg points are exactly on the legs).
+    bool legs_exact = false;
+    const auto realize = [&](const StripPlan& plan, double shift, bool want_exact) {
+      const double y_near = y_far - plan.h;
+      const auto on_left = geometry::point_on_segment(v, left_end, y_near / left_height, shift);
+      const auto on_right = geometry::point_on_segment(v, right_end, y_near / right_height, shift);
+      legs_exact = on_left.exact && on_right.exact;
+      if (want_exact && !legs_exact) return false;
+      near_world.assign(n, Point{});
+      near_world[0] = on_left.p;
+      near_world[n - 1] = on_right.p;
+      for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = frame.to_world(plan.near[k], y_near);
+      strip.clear();
+      for (std::size_t k = 0; k < n; ++k) strip.push_back({far_world[k + 1], far_world[k], near_world[k]});
+      for (std::size_t k = 0; k + 1 < n; ++k)
+        strip.push_back({near_world[k], near_world[k + 1], far_world[k + 1]});
+      return std::all_of(strip.begin(), strip.end(), [](const std::array<Point, 3>& t) {
+        return geometry::nice_triangle(t[0], t[1], t[2]);
+      });
+    };
+    // Exact leg points first (a point off the input segment is a defect the
+    // checker has to tolerate), then rounded ones.
+    const StripPlan* chosen = nullptr;
+    for (const StripPlan& plan : plans) {
+      for (const double shift : kLegShifts) {
+        if (realize(plan, shift, true)) {
+          chosen = &plan;
+          break;
+        }
+      }
+      if (chosen) break;
+    }
+    for (std::size_t i = 0; i < plans.size() && !chosen; ++i) {
+      if (realize(plans[i], kLegShifts[0], false)) chosen = &plans[i];
+    }
+    if (!chosen) return failed;
+    out.exact_on_legs = out.exact_on_legs && legs_exact;
+    out.triangles.insert(out.triangles.end(), strip.begin(), strip.end());
+    y_far -= chosen->h;
+    far = chosen->near;
+    far_world.swap(near_world);
+  }
+  // The apex triangle keeps the input angle whole.
+  const std::array<Point, 3> apex{v, far_world[1], far_world[0]};
+  if (!geometry::nice_triangle(apex[0], apex[1], apex[2])) return failed;
+  out.triangles.push_back(apex);
+
+  out.min_angle_off_apex = 180;
+  for (const auto& t : out.triangles)
+    out.min_angle_off_apex = std::min(out.min_angle_off_apex, min_angle_except(t, v));
+  return out;
+}
+
+}  // namespace nicemesh::regions

@@ -1,0 +1,369 @@
+// Configuration census of the acute-vertex wedge (acute_wedge.hpp): the
+// nested-strip construction swept over the input angle, the number of
+// intervals on AB, the end gaps and the coordinate frame, with every output
+// checked exactly. The stated constant kWorstAngle is the minimum of the
+// printed table.
+#include "regions/acute_wedge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
+
+namespace nicemesh::regions {
+namespace {
+
+// Every angle off the apex of every census case is at least this (degrees).
+constexpr double kWorstAngle = 33.5;  // measured 33.98 (m = 4 and 8, theta below 5 degrees)
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+enum class FrameKind { generic, offset, tiny, integer };
+constexpr FrameKind kFrameKinds[] = {FrameKind::generic, FrameKind::offset, FrameKind::tiny,
+                                     FrameKind::integer};
+
+const char* frame_name(FrameKind k) {
+  switch (k) {
+    case FrameKind::generic:
+      return "generic";
+    case FrameKind::offset:
+      return "offset 1e6";
+    case FrameKind::tiny:
+      return "scaled 1e-6";
+    case FrameKind::integer:
+      return "integer";
+  }
+  return "?";
+}
+
+struct WedgeInput {
+  Point v;
+  std::vector<Point> ab;
+};
+
+// The wedge of angle theta at v with m intervals on AB: the end intervals
+// gap_a and gap_b times the middle ones (for m = 2 their ratio is what
+// counts). `flip` swaps the orientation of (v, A, B).
+WedgeInput make_wedge(double theta_deg, int m, double gap_a, double gap_b, FrameKind kind, bool flip,
+                      std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double phi = 2 * std::numbers::pi * unit(rng);
+  double width = 1;
+  Point v{20 * unit(rng) - 10, 20 * unit(rng) - 10};
+  switch (kind) {
+    case FrameKind::generic:
+      width = 1 + 2 * unit(rng);
+      break;
+    case FrameKind::offset:
+      // Large coordinates, but the wedge big enough that one ulp of them is
+      // below 1e-12 of its size (the area check's tolerance).
+      width = 1000 * (1 + unit(rng));
+      v = {1e6 + v.x, -1e6 + v.y};
+      break;
+    case FrameKind::tiny:
+      width = 1e-6 * (1 + unit(rng));
+      v = {v.x * 1e-6, v.y * 1e-6};
+      break;
+    case FrameKind::integer:
+      width = 4096;
+      v = {std::round(100 * v.x), std::round(100 * v.y)};
+      break;
+  }
+  const double half = theta_deg * kDeg / 2, sign = flip ? -1 : 1;
+  const double leg = width / (2 * std::sin(half));
+  Point a{v.x + leg * std::cos(phi + sign * half), v.y + leg * std::sin(phi + sign * half)};
+  Point b{v.x + leg * std::cos(phi - sign * half), v.y + leg * std::sin(phi - sign * half)};
+  if (kind == FrameKind::integer) {
+    a = {std::round(a.x), std::round(a.y)};
+    b = {std::round(b.x), std::round(b.y)};
+  }
+  std::vector<double> lengths;
+  if (m == 1) {
+    lengths = {1};
+  } else {
+    lengths.assign(static_cast<std::size_t>(m), 1.0);
+    lengths.front() = gap_a;
+    lengths.back() = gap_b;
+  }
+  double total = 0;
+  for (double l : lengths) total += l;
+  WedgeInput in{v, {a}};
+  double along = 0;
+  for (int k = 0; k + 1 < m; ++k) {
+    along += lengths[static_cast<std::size_t>(k)];
+    in.ab.push_back(geometry::point_on_segment(a, b, along / total, 1e-9).p);
+  }
+  in.ab.push_back(b);
+  return in;
+}
+
+bool less_point(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
+struct PointLess {
+  bool operator()(const Point& a, const Point& b) const { return less_point(a, b); }
+};
+using Edge = std::pair<Point, Point>;
+struct EdgeLess {
+  bool operator()(const Edge& a, const Edge& b) const {
+    if (!(a.first == b.first)) return less_point(a.first, b.first);
+    return less_point(a.second, b.second);
+  }
+};
+
+// Twice the signed area of (a, b, c), relative to o (differences of nearby
+// coordinates are exact, so large offsets cost nothing).
+long double area2(const Point& o, const Point& a, const Point& b, const Point& c) {
+  const long double ax = a.x - o.x, ay = a.y - o.y, bx = b.x - o.x, by = b.y - o.y, cx = c.x - o.x,
+                    cy = c.y - o.y;
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+// p on the leg o-e: exactly, or within a few ulps of the coordinates.
+bool on_leg(const Point& p, const Point& o, const Point& e, bool exact) {
+  if (exact) return geometry::on_segment(p, o, e);
+  const double len = std::hypot(e.x - o.x, e.y - o.y);
+  const double scale = std::max({std::fabs(o.x), std::fabs(o.y), std::fabs(e.x), std::fabs(e.y)});
+  const double off = std::fabs(static_cast<double>(area2(o, o, e, p))) / len;
+  const double along = ((p.x - o.x) * (e.x - o.x) + (p.y - o.y) * (e.y - o.y)) / len;
+  const double tol = 16 * std::numeric_limits<double>::epsilon() * scale;
+  return off <= tol && along >= -tol && along <= len + tol;
+}
+
+// Every exact check of a wedge; returns "" or what is wrong.
+std::string check_wedge(const WedgeInput& in, const AcuteWedge& w, bool legs_must_be_exact) {
+  const Point& v = in.v;
+  const Point& a = in.ab.front();
+  const Point& b = in.ab.back();
+  if (w.min_angle_off_apex < 0) return "construction failed";
+  if (legs_must_be_exact && !w.exact_on_legs) return "leg points not exact";
+  const std::size_t m = in.ab.size() - 1;
+  if (w.triangles.size() != m * m) return "triangle count " + std::to_string(w.triangles.size());
+
+  long double sum = 0;
+  std::map<Edge, int, EdgeLess> directed;
+  std::map<Point, int, PointLess> vertices;
+  int at_apex = 0;
+  double min_angle = 180;
+  for (const auto& t : w.triangles) {
+    if (!geometry::nice_triangle(t[0], t[1], t[2])) return "triangle not counter-clockwise and non-obtuse";
+    sum += area2(v, t[0], t[1], t[2]);
+    for (int i = 0; i < 3; ++i) {
+      if (++directed[{t[i], t[(i + 1) % 3]}] > 1) return "directed edge used twice (overlap)";
+      ++vertices[t[i]];
+      if (t[i] == v) {
+        ++at_apex;
+        // The apex angle is the input angle: the other two corners lie on
+        // the two legs.
+        const Point& p = t[(i + 1) % 3];
+        const Point& q = t[(i + 2) % 3];
+        const bool split = !((on_leg(p, v, a, w.exact_on_legs) && on_leg(q, v, b, w.exact_on_legs)) ||
+                             (on_leg(p, v, b, w.exact_on_legs) && on_leg(q, v, a, w.exact_on_legs)));
+        if (split) return "apex triangle's corners are not on both legs";
+        if (std::fabs(geometry::angle_deg(v, p, q) - geometry::angle_deg(v, a, b)) > 1e-7) {
+          return "apex angle differs from the input angle";
+        }
+      } else {
+        min_angle = std::min(min_angle, geometry::angle_deg(t[i], t[(i + 1) % 3], t[(i + 2) % 3]));
+      }
+    }
+  }
+  if (at_apex != 1) return "apex in " + std::to_string(at_apex) + " triangles";
+  if (std::fabs(min_angle - w.min_angle_off_apex) > 1e-9) return "reported min angle is wrong";
+  const long double whole = std::fabs(area2(v, v, a, b));
+  if (std::fabs(std::fabs(sum) - whole) > 1e-12L * whole) return "areas do not sum to the area of vAB";
+
+  // Boundary edges: consecutive points of ab (each pair exactly once), or on
+  // a leg.
+  std::map<Edge, int, EdgeLess> ab_pairs;
+  for (std::size_t k = 0; k + 1 < in.ab.size(); ++k) ab_pairs[{in.ab[k], in.ab[k + 1]}] = 0;
+  for (const auto& [edge, count] : directed) {
+    if (directed.count({edge.second, edge.first})) continue;  // interior, shared by two
+    auto it = ab_pairs.find(edge);
+    if (it == ab_pairs.end()) it = ab_pairs.find({edge.second, edge.first});
+    if (it != ab_pairs.end()) {
+      ++it->second;
+      continue;
+    }
+    const bool leg_a =
+        on_leg(edge.first, v, a, w.exact_on_legs) && on_leg(edge.second, v, a, w.exact_on_legs);
+    const bool leg_b =
+        on_leg(edge.first, v, b, w.exact_on_legs) && on_leg(edge.second, v, b, w.exact_on_legs);
+    if (!leg_a && !leg_b) return "boundary edge neither on AB nor on a leg";
+  }
+  for (const auto& [pair, count] : ab_pairs) {
+    if (count != 1) return "an interval of AB is not a boundary edge";
+  }
+  // No point added on AB: every vertex not in ab is strictly on v's side.
+  const int v_side = geometry::orient2d(a, b, v);
+  for (const auto& [p, count] : vertices) {
+    if (std::find(in.ab.begin(), in.ab.end(), p) != in.ab.end()) continue;
+    if (geometry::orient2d(a, b, p) != v_side) return "a point was added on or beyond AB";
+  }
+  return "";
+}
+
+struct Worst {
+  double angle = 180;
+  int cases = 0;
+};
+
+TEST(AcuteWedgeCensus, WorstAnglesOverAngleAndSpacing) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> thetas = {0.1, 0.25, 1, 1.5};
+  for (double t = 2; t <= 89.5; t += 0.5) thetas.push_back(t);
+  thetas.push_back(89.9);
+  thetas.push_back(89.99);
+  const std::vector<std::pair<double, double>> gaps = {{1, 1}, {2, 2},   {1.5, 1.5},
+                                                       {2, 1}, {1, 1.7}, {1.3, 2}};
+  const double range_ends[] = {0.1, 5, 15, 30, 45, 60, 75, 85, 89, 90};
+  constexpr int kRanges = 9, kMaxM = 8;
+  Worst table[kRanges][kMaxM + 1];
+  Worst per_frame[4];
+
+  std::mt19937_64 rng(20240611);
+  int failures = 0, cases = 0, skipped = 0;
+  double worst = 180;
+  std::string worst_case;
+  for (const double theta : thetas) {
+    const int range = static_cast<int>(std::upper_bound(std::begin(range_ends), std::end(range_ends), theta) -
+                                       std::begin(range_ends)) -
+                      1;
+    for (int m = 1; m <= kMaxM; ++m) {
+      for (std::size_t g = 0; g < (m == 1 ? 1 : gaps.size()); ++g) {
+        for (int f = 0; f < 4; ++f) {
+          const FrameKind kind = kFrameKinds[f];
+          const bool flip = ((cases + f) % 2) == 1;
+          const WedgeInput in = make_wedge(theta, m, gaps[g].first, gaps[g].second, kind, flip, rng);
+          // Rounding an integer frame can push theta = 89.9 to 90 or beyond.
+          if (geometry::dot_sign(in.v, in.ab.front(), in.ab.back()) <= 0) {
+            EXPECT_GT(theta, 89.9);
+            ++skipped;
+            continue;
+          }
+          ++cases;
+          const AcuteWedge w = acute_vertex_wedge(in.v, in.ab);
+          const std::string problem = check_wedge(in, w, kind == FrameKind::integer);
+          char where[200];
+          std::snprintf(where, sizeof where, "theta %.2f m %d gaps %.2f/%.2f frame %s%s", theta, m,
+                        gaps[g].first, gaps[g].second, frame_name(kind), flip ? " flipped" : "");
+          if (!problem.empty()) {
+            if (++failures <= 10) ADD_FAILURE() << where << ": " << problem;
+            continue;
+          }
+          Worst& cell = table[range][m];
+          cell.angle = std::min(cell.angle, w.min_angle_off_apex);
+          ++cell.cases;
+          per_frame[f].angle = std::min(per_frame[f].angle, w.min_angle_off_apex);
+          ++per_frame[f].cases;
+          if (w.min_angle_off_apex < worst) {
+            worst = w.min_angle_off_apex;
+            worst_case = where;
+          }
+        }
+      }
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::printf("acute wedge census: %d cases (%d integer frames skipped as not acute), %d failed, %.1f s\n",
+              cases, skipped, failures, seconds);
+  std::printf("worst min angle off the apex (degrees), theta range x m:\n%-14s", "theta");
+  for (int m = 1; m <= kMaxM; ++m) std::printf("  m=%d  ", m);
+  std::printf("\n");
+  for (int r = 0; r < kRanges; ++r) {
+    char label[32];
+    std::snprintf(label, sizeof label, "[%g, %g)", range_ends[r], range_ends[r + 1]);
+    std::printf("%-14s", label);
+    for (int m = 1; m <= kMaxM; ++m) std::printf(" %6.2f ", table[r][m].cases ? table[r][m].angle : -1.0);
+    std::printf("\n");
+  }
+  std::printf("%-14s", "all");
+  for (int m = 1; m <= kMaxM; ++m) {
+    double col = 180;
+    for (int r = 0; r < kRanges; ++r) col = std::min(col, table[r][m].angle);
+    std::printf(" %6.2f ", col);
+  }
+  std::printf("\nper frame:");
+  for (int f = 0; f < 4; ++f)
+    std::printf(" %s %.2f (%d)", frame_name(kFrameKinds[f]), per_frame[f].angle, per_frame[f].cases);
+  std::printf("\nworst %.3f at %s\n", worst, worst_case.c_str());
+
+  EXPECT_EQ(failures, 0);
+  EXPECT_GE(worst, kWorstAngle) << worst_case;
+}
+
+// A single interval on AB: the wedge is the one triangle v A B, whatever the
+// angle, so a 1 degree input angle stays whole with 89.5 degree base angles.
+TEST(AcuteWedge, OneDegreeSingleIntervalIsOneTriangle) {
+  const Point v{3, -2};
+  const double half = 0.5 * kDeg, leg = 40;
+  const Point a{v.x + leg * std::cos(half), v.y + leg * std::sin(half)};
+  const Point b{v.x + leg * std::cos(-half), v.y + leg * std::sin(-half)};
+  const AcuteWedge w = acute_vertex_wedge(v, {a, b});
+  ASSERT_EQ(w.triangles.size(), 1u);
+  EXPECT_TRUE(geometry::nice_triangle(w.triangles[0][0], w.triangles[0][1], w.triangles[0][2]));
+  for (const Point& p : {v, a, b}) {
+    EXPECT_NE(std::find(w.triangles[0].begin(), w.triangles[0].end(), p), w.triangles[0].end());
+  }
+  EXPECT_NEAR(w.min_angle_off_apex, 89.5, 1e-6);
+  EXPECT_TRUE(w.exact_on_legs);  // nothing was put on the legs
+}
+
+// Two intervals at 1 degree: one strip (three triangles) and the apex
+// triangle; the input angle is still in one triangle.
+TEST(AcuteWedge, OneDegreeTwoIntervals) {
+  const Point v{0, 0};
+  const double half = 0.5 * kDeg, leg = 100;
+  const Point a{leg * std::cos(half), leg * std::sin(half)};
+  const Point b{leg * std::cos(-half), leg * std::sin(-half)};
+  const Point mid = geometry::point_on_segment(a, b, 0.5, 1e-9).p;
+  const AcuteWedge w = acute_vertex_wedge(v, {a, mid, b});
+  ASSERT_EQ(w.triangles.size(), 4u);
+  int at_v = 0;
+  for (const auto& t : w.triangles) at_v += static_cast<int>(std::count(t.begin(), t.end(), v));
+  EXPECT_EQ(at_v, 1);
+  EXPECT_GE(w.min_angle_off_apex, kWorstAngle);
+}
+
+// Both orientations of (v, A, B) give mirrored meshes of the same quality.
+TEST(AcuteWedge, MirroredInputGivesSameQuality) {
+  std::mt19937_64 rng(7);
+  for (const double theta : {10.0, 45.0, 80.0}) {
+    const WedgeInput in = make_wedge(theta, 5, 1.5, 1.5, FrameKind::integer, false, rng);
+    std::vector<Point> reversed(in.ab.rbegin(), in.ab.rend());
+    const AcuteWedge w1 = acute_vertex_wedge(in.v, in.ab);
+    const AcuteWedge w2 = acute_vertex_wedge(in.v, reversed);
+    EXPECT_EQ(check_wedge(in, w1, true), "");
+    EXPECT_EQ(check_wedge({in.v, reversed}, w2, true), "");
+    EXPECT_NEAR(w1.min_angle_off_apex, w2.min_angle_off_apex, 1e-6) << theta;
+  }
+}
+
+// Inputs that are no acute wedge fail cleanly.
+TEST(AcuteWedge, RejectsNonAcuteAndDegenerateInput) {
+  const Point v{0, 0};
+  EXPECT_LT(acute_vertex_wedge(v, {{1, 0}, {0, 1}}).min_angle_off_apex, 0);   // right angle
+  EXPECT_LT(acute_vertex_wedge(v, {{1, 0}, {-1, 1}}).min_angle_off_apex, 0);  // obtuse
+  EXPECT_LT(acute_vertex_wedge(v, {{1, 0}, {2, 0}}).min_angle_off_apex, 0);   // collinear
+  EXPECT_LT(acute_vertex_wedge(v, {{1, 0}}).min_angle_off_apex, 0);           // no segment
+  EXPECT_LT(acute_vertex_wedge(v, {{2, -1}, {2, 1.5}, {2, 0}, {2, 1}}).min_angle_off_apex,
+            0);  // out of order
+  // One interval is the triangle itself, even with a right angle at A ...
+  EXPECT_EQ(acute_vertex_wedge(v, {{1, 0}, {1, 1}}).triangles.size(), 1u);
+  // ... but strips need the foot of v strictly inside AB.
+  EXPECT_LT(acute_vertex_wedge(v, {{1, 0}, {1, 0.5}, {1, 1}}).min_angle_off_apex, 0);
+}
+
+}  // namespace
+}  // namespace nicemesh::regions
