@@ -7,17 +7,20 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "quadtree/refine.hpp"
 #include "regions/rect_band.hpp"
+#include "regions/ring_band.hpp"
 #include "regions/classify.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace nicemesh {
 namespace {
@@ -48,15 +51,17 @@ std::string fmt_point(const Point& p) {
   return s.str();
 }
 
-void require_rectilinear(const detail::ValidDomain& d) {
-  for (std::size_t s = 0; s < d.segments.size(); ++s) {
-    const Point& a = d.points[d.segments[s].a];
-    const Point& b = d.points[d.segments[s].b];
-    if (a.x != b.x && a.y != b.y)
-      throw UnsupportedError("edge " + std::to_string(s) + " from " + fmt_point(a) + " to " + fmt_point(b) +
-                             " is not axis-parallel: this version meshes rectilinear domains only (the general "
-                             "engine is not supported yet)");
+// Is every edge of the ring axis-parallel? Those rings take the rectilinear
+// construction (rect_band.hpp), all others the general band program
+// (ring_band.hpp).
+bool ring_is_rectilinear(const detail::Boundary& b, std::uint32_t ring) {
+  for (const auto& e : b.edges) {
+    if (e.ring != ring) continue;
+    const Point& p = b.vertices[e.a];
+    const Point& q = b.vertices[e.b];
+    if (p.x != q.x && p.y != q.y) return false;
   }
+  return true;
 }
 
 // Largest cell side for the size options: interior triangles have edges up
@@ -94,7 +99,6 @@ Result mesh(const Domain& domain, const Options& options) {
   StageClock clock(result.report, options.timings);
   const detail::ValidDomain vd = detail::validate(domain);
   result.report.warnings = vd.warnings;
-  require_rectilinear(vd);
   clock.lap("validate");
 
   const detail::Boundary boundary(vd);
@@ -110,7 +114,8 @@ Result mesh(const Domain& domain, const Options& options) {
   std::vector<regions::BandResult> bands;
   bands.reserve(cls.stairs.size());
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(regions::rectilinear_band(tree, r, cls.stairs[r]));
+    bands.push_back(ring_is_rectilinear(boundary, r) ? regions::rectilinear_band(tree, r, cls.stairs[r])
+                                                     : regions::ring_band(tree, r, cls.stairs[r]));
   clock.lap("boundary bands");
 
   result.mesh = detail::assemble_mesh(vd, tree, cls, bands);
@@ -118,16 +123,28 @@ Result mesh(const Domain& domain, const Options& options) {
 
   detail::compute_quality(result.mesh, result.report);
   check_size(result.mesh, options);
-  // G3: every angle >= c (input angles here are 90, 180 and 270 degrees, all
-  // above c, so the bound is c at every corner). Never return a mesh that
-  // breaks it.
+  // G3: every angle >= min(c, beta_v), beta_v the input angle of the wedge
+  // the corner lies in; at a Steiner point (or an input vertex whose angle is
+  // at least c) that is c. Never return a mesh that breaks it.
   if (result.report.min_angle_deg < kMinAngleGuarantee) {
+    std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
+    for (std::uint32_t v = 0; v < boundary.vertices.size(); ++v) {
+      const Point& p = boundary.vertices[v];
+      const Point& u = boundary.vertices[boundary.edges[boundary.prev_edge[v]].a];
+      const Point& w = boundary.vertices[boundary.edges[boundary.next_edge[v]].b];
+      double beta = geometry::angle_deg(p, u, w);
+      if (geometry::orient2d(u, p, w) < 0) beta = 360.0 - beta;
+      input_angle.emplace(geometry::key_of(p), beta);
+    }
     for (const auto& t : result.mesh.triangles)
       for (int q = 0; q < 3; ++q) {
         const Point& o = result.mesh.vertices[t[q]];
         const double a = geometry::angle_deg(o, result.mesh.vertices[t[(q + 1) % 3]],
                                              result.mesh.vertices[t[(q + 2) % 3]]);
-        if (a < kMinAngleGuarantee)
+        double bound = kMinAngleGuarantee;
+        const auto it = input_angle.find(geometry::key_of(o));
+        if (it != input_angle.end()) bound = std::min(bound, it->second - 1e-9);
+        if (a < bound)
           throw MeshingError("could not keep every angle >= " + std::to_string(kMinAngleGuarantee) +
                                  " degrees: an angle of " + std::to_string(a) + " at " + fmt_point(o),
                              o);

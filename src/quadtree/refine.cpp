@@ -52,6 +52,39 @@ void FeatureTree::on_split(std::uint32_t parent, const std::array<std::uint32_t,
   }
 }
 
+// Inside the wedge of an acute vertex the two edges are adjacent, so the
+// clearance rule never separates them; away from the vertex they are as
+// good as non-adjacent. A cell at distance d >= g from the vertex that sees
+// both edges is split while g > 0.7 d tan(theta / 2): the wedge is then wide
+// enough for interior cells between the two edge bands, and the band
+// construction only has to cut off the tip (paper section 6.1).
+bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::uint32_t f) const {
+  const auto& ee = boundary_.edges[e];
+  const auto& fe = boundary_.edges[f];
+  std::uint32_t v;
+  if (ee.b == fe.a) v = ee.b;
+  else if (fe.b == ee.a) v = fe.b;
+  else return false;
+  const Point& p = boundary_.vertices[v];
+  const Point& u = boundary_.vertices[boundary_.edges[boundary_.prev_edge[v]].a];
+  const Point& w = boundary_.vertices[boundary_.edges[boundary_.next_edge[v]].b];
+  const double ux = u.x - p.x, uy = u.y - p.y, wx = w.x - p.x, wy = w.y - p.y;
+  const double cross = wx * uy - wy * ux, dot = wx * ux + wy * uy;
+  if (!(cross > 0 && dot > 0)) return false;  // not acute (convex with angle < 90)
+  const double half_tan = std::tan(0.5 * std::atan2(cross, dot));
+  const CellKey& k = tree.cells()[c].key;
+  const Point lo = tree.lower_left(k);
+  const double g = tree.size(k);
+  const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+  const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+  const double d = std::hypot(dx, dy);
+  // Not near the vertex itself: the tip (within a quarter of the shorter
+  // edge) is left to the band's cut, else the rule would refine towards v
+  // without end.
+  const double reach = 0.25 * std::min(std::hypot(ux, uy), std::hypot(wx, wy));
+  return d >= g && d >= reach && g > 0.7 * d * half_tan;
+}
+
 bool FeatureTree::wants_split(std::uint32_t c) {
   const auto el = edges_near(c);
   const CellKey& k = tree.cells()[c].key;
@@ -63,6 +96,7 @@ bool FeatureTree::wants_split(std::uint32_t c) {
     if (!triangle) return true;
   }
   if (el.size() == 2 && !boundary_.edges_adjacent(el[0], el[1])) return true;
+  if (el.size() == 2 && acute_wedge_too_coarse(c, el[0], el[1])) return true;
   if (tree.size(k) > options_.max_cell) {
     if (!el.empty()) return true;
     if (centre_status(c) == CentreStatus::inside) return true;

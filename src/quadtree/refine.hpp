@@ -72,6 +72,7 @@ class FeatureTree {
 
  private:
   bool wants_split(std::uint32_t cell);
+  bool acute_wedge_too_coarse(std::uint32_t cell, std::uint32_t e, std::uint32_t f) const;
   void on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids);
   CentreStatus decide(const Point& p, std::uint32_t edge) const;
   // The cell grown by reach * g on every side.

@@ -1,0 +1,814 @@
+#include "regions/ring_band.hpp"
+
+#include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace nicemesh::regions {
+namespace {
+
+using geometry::key_of;
+using geometry::orient2d;
+using geometry::PointKey;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr float kUnreached = -1.0f;
+constexpr float kStartScore = 1e9f;
+
+std::string where(const Point& p) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+double dist(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
+
+// Smallest angle of a counter-clockwise non-obtuse triangle (exact tests),
+// -1 otherwise. `skip` names a corner whose angle does not count (the input
+// angle at a cut vertex: G3 bounds it by the input angle itself).
+float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1) {
+  if (!geometry::nice_triangle(a, b, c)) return kUnreached;
+  const double x = geometry::angle_deg(a, b, c), y = geometry::angle_deg(b, c, a);
+  const double z = 180.0 - x - y;
+  double m = std::numeric_limits<double>::infinity();
+  if (skip != 0) m = std::min(m, x);
+  if (skip != 1) m = std::min(m, y);
+  if (skip != 2) m = std::min(m, z);
+  return static_cast<float>(m);
+}
+
+struct UpperPoint {
+  Point p;
+  double pos = 0;            // arc length from the ring's first vertex
+  std::uint32_t edge = 0;    // ring edge of the piece that starts here
+  std::int32_t vertex = -1;  // Boundary vertex, if this is a ring vertex
+  std::int32_t fan = -1;     // the vertex whose ring point this is
+  bool optional = false;
+  bool cuttable = false;  // an acute vertex: the band may cut it off
+};
+
+struct LowerNode {
+  Point p;
+  double pos = 0;          // unwrapped arc length of the nearest ring point
+  double g = 0;            // cell size
+  std::int32_t stair = -1; // staircase vertex (rotated index), -1 for a split-ear midpoint
+};
+
+enum class LowerKind : std::uint8_t { side, ear, split_ear_in, split_ear_out, tent };
+
+struct LowerMove {
+  std::uint32_t to;
+  LowerKind kind;
+  float extra;  // score of the fixed triangles of the move (ears)
+  std::array<Point, 3> t0{}, t1{}, t2{};
+  int fixed = 0;  // number of fixed triangles (0 to 3)
+  std::int32_t notch = -1;  // ears: the staircase vertex cut off (still on the band boundary)
+};
+
+struct Back {
+  std::int32_t node = -1;
+  std::int32_t x = -1;
+  std::int16_t move = -1;  // index into lower_moves of `node`, or -1 for an upper step
+};
+
+class RingBand {
+ public:
+  RingBand(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
+           const RingBandOptions& options)
+      : tree_(tree), b_(tree.boundary()), ring_(ring), stairs_(stairs), opt_(options) {}
+
+  BandResult run(RingBandReport* report);
+
+ private:
+  struct Foot {
+    std::uint32_t k = 0;  // ring order index of the edge
+    double t = 0;
+    double d = std::numeric_limits<double>::infinity();
+  };
+
+  void walk_ring();
+  Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const;
+  void build_upper();
+  void build_lower();
+  double interior_angle(std::uint32_t v) const;
+  // Staircase vertices within distance r of p (a hash grid of cell r_grid).
+  std::vector<StairVertex> near_stairs(const Point& p, double r) const;
+  // Extended upper index x -> point and position.
+  const UpperPoint& up(std::int64_t x) const { return upper_[static_cast<std::size_t>(x % m_)]; }
+  double up_pos(std::int64_t x) const { return upper_[static_cast<std::size_t>(x % m_)].pos + S_ * (x / m_ - 1); }
+  bool covers_reflex(std::uint32_t node, const Point& a, const Point& b, const Point& c) const;
+  float upper_step(std::uint32_t node, std::int64_t x, std::int64_t y, std::vector<std::array<Point, 3>>* out) const;
+  float lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
+                   std::vector<std::array<Point, 3>>* out) const;
+  float solve(std::int64_t x0, bool keep_back);
+  BandResult reconstruct(std::int64_t x0);
+  void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
+
+  const quadtree::FeatureTree& tree_;
+  const detail::Boundary& b_;
+  std::uint32_t ring_;
+  const Staircase& stairs_;
+  RingBandOptions opt_;
+
+  std::vector<std::uint32_t> ring_edges_;  // ring order
+  std::vector<double> start_pos_;          // per ring order index
+  std::vector<std::int32_t> order_of_edge_;
+  double S_ = 0;
+
+  std::vector<UpperPoint> upper_;
+  std::int64_t m_ = 0;
+  std::vector<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
+
+  std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
+  std::vector<LowerNode> lower_;
+  std::vector<std::vector<LowerMove>> lower_moves_;
+  std::vector<std::int64_t> lo_, hi_, base_;
+  std::vector<std::vector<std::uint32_t>> reflex_near_;
+  std::vector<float> value_;
+  std::vector<Back> back_;
+  std::vector<double> stair_pos_;  // per original staircase index
+  double grid_ = 0;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> stair_grid_;
+  std::uint64_t grid_key(double x, double y) const {
+    const auto i = static_cast<std::int64_t>(std::floor(x / grid_)), j = static_cast<std::int64_t>(std::floor(y / grid_));
+    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint64_t>(j & 0xFFFFFFFF);
+  }
+};
+
+void RingBand::walk_ring() {
+  std::uint32_t e0 = 0;
+  while (b_.edges[e0].ring != ring_) ++e0;
+  order_of_edge_.assign(b_.edges.size(), -1);
+  std::uint32_t e = e0;
+  do {
+    order_of_edge_[e] = static_cast<std::int32_t>(ring_edges_.size());
+    ring_edges_.push_back(e);
+    e = b_.next_edge[b_.edges[e].b];
+  } while (e != e0);
+  start_pos_.resize(ring_edges_.size() + 1);
+  start_pos_[0] = 0;
+  for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
+    const auto& ed = b_.edges[ring_edges_[k]];
+    start_pos_[k + 1] = start_pos_[k] + dist(b_.vertices[ed.a], b_.vertices[ed.b]);
+  }
+  S_ = start_pos_.back();
+}
+
+RingBand::Foot RingBand::nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const {
+  const auto& qt = tree_.quadtree();
+  Foot best;
+  if (nearby_edges) nearby_edges->clear();
+  for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
+    bool any = false;
+    for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
+      if (b_.edges[e].ring != ring_) continue;
+      any = true;
+      if (nearby_edges) nearby_edges->push_back(e);
+      const Point& a = b_.vertices[b_.edges[e].a];
+      const Point& q = b_.vertices[b_.edges[e].b];
+      const double dx = q.x - a.x, dy = q.y - a.y;
+      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      const double d = std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
+      if (d < best.d) best = {static_cast<std::uint32_t>(order_of_edge_[e]), t, d};
+    }
+    if (any) return best;
+  }
+  for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
+    const std::uint32_t e = ring_edges_[k];
+    const Point& a = b_.vertices[b_.edges[e].a];
+    const Point& q = b_.vertices[b_.edges[e].b];
+    const double dx = q.x - a.x, dy = q.y - a.y;
+    const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+    const double d = std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
+    if (d < best.d) best = {static_cast<std::uint32_t>(k), t, d};
+  }
+  return best;
+}
+
+// Interior angle of the domain at ring vertex v, degrees in (0, 360).
+double RingBand::interior_angle(std::uint32_t v) const {
+  const Point& p = b_.vertices[v];
+  const Point& u = b_.vertices[b_.edges[b_.prev_edge[v]].a];
+  const Point& w = b_.vertices[b_.edges[b_.next_edge[v]].b];
+  const double ux = u.x - p.x, uy = u.y - p.y, wx = w.x - p.x, wy = w.y - p.y;
+  // From the outgoing direction counter-clockwise to the incoming one.
+  double a = std::atan2(wx * uy - wy * ux, wx * ux + wy * uy) * 180.0 / kPi;
+  if (a <= 0) a += 360.0;
+  const int turn = orient2d(u, p, w);
+  if (turn > 0 && a >= 180.0) a = std::nextafter(180.0, 0.0);
+  if (turn < 0 && a <= 180.0) a = std::nextafter(180.0, 360.0);
+  return a;
+}
+
+std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
+  std::vector<StairVertex> out;
+  const auto span = static_cast<int>(std::ceil(r / grid_));
+  if (span > 64) {
+    for (const StairVertex& sv : stairs_.vertices)
+      if (dist(sv.p, p) <= r) out.push_back(sv);
+    return out;
+  }
+  for (int di = -span; di <= span; ++di)
+    for (int dj = -span; dj <= span; ++dj) {
+      const auto it = stair_grid_.find(grid_key(p.x + di * grid_, p.y + dj * grid_));
+      if (it == stair_grid_.end()) continue;
+      for (std::uint32_t i : it->second)
+        if (dist(stairs_.vertices[i].p, p) <= r) out.push_back(stairs_.vertices[i]);
+    }
+  return out;
+}
+
+void RingBand::build_upper() {
+  // A hash grid over the staircase, for the searches around vertices.
+  grid_ = 0;
+  for (const StairVertex& sv : stairs_.vertices) grid_ = std::max(grid_, sv.g);
+  if (grid_ <= 0) grid_ = 1;
+  for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
+    stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
+  const std::size_t K = ring_edges_.size();
+  // Candidate parameters per edge: (t, cell size).
+  std::vector<std::vector<std::pair<double, double>>> cand(K);
+  stair_pos_.resize(stairs_.vertices.size());
+  std::vector<std::uint32_t> nearby;
+  for (std::size_t i = 0; i < stairs_.vertices.size(); ++i) {
+    const StairVertex& sv = stairs_.vertices[i];
+    const Foot f = nearest_on_ring(sv.p, &nearby);
+    const double len = start_pos_[f.k + 1] - start_pos_[f.k];
+    stair_pos_[i] = start_pos_[f.k] + f.t * len;
+    const double reach = opt_.max_reach * sv.g;
+    for (std::uint32_t e : nearby) {
+      const std::size_t k = static_cast<std::size_t>(order_of_edge_[e]);
+      const Point& a = b_.vertices[b_.edges[e].a];
+      const Point& q = b_.vertices[b_.edges[e].b];
+      const double dx = q.x - a.x, dy = q.y - a.y;
+      const double t = ((sv.p.x - a.x) * dx + (sv.p.y - a.y) * dy) / (dx * dx + dy * dy);
+      const double d = std::fabs((sv.p.x - a.x) * dy - (sv.p.y - a.y) * dx) / std::hypot(dx, dy);
+      if (t > 0 && t < 1 && d <= reach) cand[k].push_back({t, sv.g});
+      if (dy != 0) {
+        const double th = (sv.p.y - a.y) / dy;
+        if (th > 0 && th < 1 && std::fabs(a.x + th * dx - sv.p.x) <= reach) cand[k].push_back({th, sv.g});
+      }
+      if (dx != 0) {
+        const double tv = (sv.p.x - a.x) / dx;
+        if (tv > 0 && tv < 1 && std::fabs(a.y + tv * dy - sv.p.y) <= reach) cand[k].push_back({tv, sv.g});
+      }
+    }
+  }
+  const auto& qt = tree_.quadtree();
+  upper_.clear();
+  for (std::size_t k = 0; k < K; ++k) {
+    const std::uint32_t e = ring_edges_[k];
+    const std::uint32_t v = b_.edges[e].a;
+    const Point& a = b_.vertices[v];
+    const Point& q = b_.vertices[b_.edges[e].b];
+    const double len = start_pos_[k + 1] - start_pos_[k];
+    const double theta = interior_angle(v);
+    UpperPoint vp;
+    vp.p = a;
+    vp.pos = start_pos_[k];
+    vp.edge = e;
+    vp.vertex = static_cast<std::int32_t>(v);
+    vp.cuttable = theta < 90.0;
+    upper_.push_back(vp);
+    if (theta > opt_.fan_above) {
+      // Ring points around v: directions splitting the angle evenly (a few
+      // divisions) and towards the nearby staircase vertices, at radii
+      // below the vertex cell size. Clockwise from the incoming edge.
+      const double gv = qt.size(qt.cells()[tree_.leaf_containing(a)].key);
+      const Point& u = b_.vertices[b_.edges[b_.prev_edge[v]].a];
+      const double lin = dist(a, u), lout = len;
+      const double din = std::atan2(u.y - a.y, u.x - a.x);
+      // Directions: splitting the angle evenly (a few divisions) and
+      // towards the nearby staircase vertices. Radii: the distances of those
+      // vertices (a fan triangle (v, r, L) is non-obtuse only if |vr| and
+      // |vL| are within a factor cos(angle at v) of each other) and a few
+      // fractions of the nearest one.
+      std::vector<double> phis, radii;
+      const int k0 = std::max(2, static_cast<int>(std::ceil(theta / 90.0)));
+      for (int div : {k0, k0 + 1, std::max(k0 + 2, static_cast<int>(std::ceil(theta / 60.0)))})
+        for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
+      double to_stair = std::numeric_limits<double>::infinity();
+      for (const StairVertex& sv : near_stairs(a, 3.0 * gv)) {
+        const double d = dist(sv.p, a);
+        to_stair = std::min(to_stair, d);
+        radii.push_back(d);
+        double phi = (din - std::atan2(sv.p.y - a.y, sv.p.x - a.x)) * 180.0 / kPi;
+        while (phi < 0) phi += 360.0;
+        while (phi >= 360.0) phi -= 360.0;
+        for (double off : {-12.0, 0.0, 12.0})
+          if (phi + off > 5.0 && phi + off < theta - 5.0) phis.push_back(phi + off);
+      }
+      if (!std::isfinite(to_stair)) to_stair = gv;
+      radii.push_back(0.5 * to_stair);
+      radii.push_back(0.75 * to_stair);
+      const double cap = 0.6 * std::min(lin, lout);
+      for (double& r : radii) r = std::min(r, cap);
+      std::sort(radii.begin(), radii.end());
+      radii.erase(std::unique(radii.begin(), radii.end(), [](double x, double y) { return y < 1.03 * x; }),
+                  radii.end());
+      std::sort(phis.begin(), phis.end());
+      phis.erase(std::unique(phis.begin(), phis.end(), [](double x, double y) { return y - x < 0.5; }), phis.end());
+      for (double phi : phis) {
+        const double ang = din - phi * kPi / 180.0;
+        for (double r : radii) {
+          UpperPoint rp;
+          rp.p = {a.x + r * std::cos(ang), a.y + r * std::sin(ang)};
+          rp.pos = start_pos_[k];
+          rp.edge = e;
+          rp.fan = static_cast<std::int32_t>(v);
+          rp.optional = true;
+          upper_.push_back(rp);
+        }
+      }
+      UpperPoint again = vp;
+      again.cuttable = false;
+      upper_.push_back(again);
+    }
+    // Points on the edge.
+    auto& c = cand[k];
+    std::sort(c.begin(), c.end());
+    std::vector<std::pair<double, double>> with_mids;
+    double prev_t = 0, prev_g = c.empty() ? len : c.front().second;
+    for (std::size_t i = 0; i <= c.size(); ++i) {
+      const double t = i < c.size() ? c[i].first : 1.0;
+      const double g = i < c.size() ? c[i].second : prev_g;
+      const double gap = (t - prev_t) * len;
+      const double gl = std::min(g, prev_g);
+      if (gap > 0.3 * gl) {
+        const int pieces = std::max(2, static_cast<int>(std::ceil(gap / gl)));
+        for (int j = 1; j < pieces && j < 16; ++j) with_mids.push_back({prev_t + (t - prev_t) * j / pieces, gl});
+      }
+      if (i < c.size()) with_mids.push_back(c[i]);
+      prev_t = t;
+      prev_g = g;
+    }
+    std::sort(with_mids.begin(), with_mids.end());
+    double last = 0;
+    const bool axis = a.x == q.x || a.y == q.y;
+    for (const auto& [t, g] : with_mids) {
+      const double min_gap = 0.02 * g / len;
+      if (t - last < min_gap || 1 - t < min_gap) continue;
+      UpperPoint ep;
+      if (axis) {
+        ep.p = a.y == q.y ? Point{a.x + t * (q.x - a.x), a.y} : Point{a.x, a.y + t * (q.y - a.y)};
+      } else {
+        ep.p = geometry::point_on_segment(a, q, t, std::min(1e-3, 0.01 * g / len)).p;
+      }
+      if (ep.p == a || ep.p == q) continue;
+      ep.pos = start_pos_[k] + t * len;
+      ep.edge = e;
+      ep.optional = true;
+      upper_.push_back(ep);
+      last = t;
+    }
+  }
+  m_ = static_cast<std::int64_t>(upper_.size());
+  // next_mandatory_[i] = smallest j > i (extended, < i + m + 1) with a mandatory point.
+  next_mandatory_.assign(upper_.size(), 0);
+  std::int64_t next = -1;
+  for (std::int64_t i = 2 * m_ - 1; i >= 0; --i) {
+    if (i < m_) next_mandatory_[static_cast<std::size_t>(i)] = next;
+    if (!upper_[static_cast<std::size_t>(i % m_)].optional) next = i;
+  }
+}
+
+void RingBand::build_lower() {
+  const std::size_t n = stairs_.vertices.size();
+  // Start at a mandatory staircase vertex that is not a notch (a notch is
+  // best cut off by an ear, with no edge to the ring), close to the ring and
+  // far from the ring's vertices (in the middle of an edge band).
+  std::size_t start = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const StairVertex& sv = stairs_.vertices[i];
+    if (sv.optional) continue;
+    if (orient2d(stairs_.vertices[(i + n - 1) % n].p, sv.p, stairs_.vertices[(i + 1) % n].p) < 0) continue;
+    const double p = stair_pos_[i];
+    const auto it = std::upper_bound(start_pos_.begin(), start_pos_.end(), p);
+    const std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - start_pos_.begin()) - 1);
+    const double to_vertex =
+        std::min(p - start_pos_[k], start_pos_[std::min(k + 1, start_pos_.size() - 1)] - p) / sv.g;
+    const double score = nearest_on_ring(sv.p, nullptr).d / sv.g + (to_vertex < 3 ? 10 : 0) - 1e-3 * to_vertex;
+    if (score < best) {
+      best = score;
+      start = i;
+    }
+  }
+  stair_.clear();
+  std::vector<double> pos;
+  for (std::size_t i = 0; i <= n; ++i) {
+    stair_.push_back(stairs_.vertices[(start + i) % n]);
+    pos.push_back(stair_pos_[(start + i) % n]);
+  }
+  // Unwrap positions.
+  std::vector<double> P(n + 1);
+  P[0] = pos[0];
+  for (std::size_t i = 1; i <= n; ++i) {
+    double d = pos[i] - pos[i - 1];
+    if (d > S_ / 2) d -= S_;
+    if (d <= -S_ / 2) d += S_;
+    P[i] = P[i - 1] + d;
+  }
+  if (std::fabs(P[n] - P[0] - S_) > 1e-6 * S_)
+    throw MeshingError("the staircase of ring " + std::to_string(ring_) +
+                           " does not go once around the ring (near " + where(stair_[0].p) + ")",
+                       stair_[0].p);
+  // Nodes: 4i the staircase vertex i, 4i+1 the midpoint of a split ear at
+  // i, 4i+2 and 4i+3 the two points of a tent at the corner after i.
+  lower_.assign(4 * n + 1, LowerNode{});
+  for (std::size_t i = 0; i <= n; ++i)
+    lower_[4 * i] = LowerNode{stair_[i].p, P[i], stair_[i].g, static_cast<std::int32_t>(i)};
+  lower_moves_.assign(4 * n + 1, {});
+  std::vector<std::uint8_t> has_node(4 * n + 1, 0);
+  for (std::size_t i = 0; i <= n; ++i) has_node[4 * i] = 1;
+  auto node = [](std::size_t i) { return static_cast<std::uint32_t>(4 * i); };
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = node(i);
+    auto& mv = lower_moves_[k];
+    // Effective sides from i: to i+1, or to i+2 over an optional midpoint.
+    std::vector<std::size_t> nexts{i + 1};
+    if (i + 2 <= n && stair_[i + 1].optional) nexts.push_back(i + 2);
+    bool tent_done = false;
+    for (std::size_t j : nexts) {
+      mv.push_back({node(j), LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
+      if (stair_[j].optional || j >= n) continue;
+      std::vector<std::size_t> thirds{j + 1};
+      if (j + 2 <= n && stair_[j + 1].optional) thirds.push_back(j + 2);
+      for (std::size_t l : thirds) {
+        const Point &a = stair_[i].p, &c = stair_[j].p, &d = stair_[l].p;
+        const int turn = orient2d(a, c, d);
+        if (turn > 0 && !tent_done) {
+          // A tent at a corner of the interior region that points into the
+          // band (the band turns 270 degrees there): the points opposite
+          // the two sides, and three right triangles at the corner. The
+          // lower chain then runs diagonally, like the band of a 45-degree
+          // edge; without it the corner's sides see the ring only at
+          // grazing angles.
+          const double la = dist(a, c), lb = dist(d, c);
+          const Point p1{c.x - (d.x - c.x) / lb * la, c.y - (d.y - c.y) / lb * la};
+          const Point p2{c.x - (a.x - c.x) / la * lb, c.y - (a.y - c.y) / la * lb};
+          bool inside = true;
+          for (const Point& q : {p1, p2}) {
+            const Foot f = nearest_on_ring(q, nullptr);
+            const auto& ed = b_.edges[ring_edges_[f.k]];
+            if (!(f.d >= 0.3 * std::min(la, lb) && f.t > 0 && f.t < 1 &&
+                  orient2d(b_.vertices[ed.a], b_.vertices[ed.b], q) > 0))
+              inside = false;
+          }
+          if (inside) {
+            const float s = std::min({triangle_score(a, p1, c), triangle_score(c, p1, p2), triangle_score(c, p2, d)});
+            if (s >= 0) {
+              tent_done = true;
+              lower_[k + 2] = LowerNode{p1, P[i] + (P[j] - P[i]) * 0.75, stair_[i].g, -1};
+              lower_[k + 3] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25, stair_[i].g, -1};
+              has_node[k + 2] = has_node[k + 3] = 1;
+              LowerMove t{k + 2, LowerKind::tent, s, {a, p1, c}, {c, p1, p2}, {c, p2, d}, 3, static_cast<std::int32_t>(j)};
+              mv.push_back(t);
+              lower_moves_[k + 2].push_back({k + 3, LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
+              lower_moves_[k + 3].push_back({node(l), LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
+            }
+          }
+        }
+        if (turn >= 0) continue;  // not a notch facing the band
+        const float s = triangle_score(a, d, c);
+        if (s < 0) continue;
+        mv.push_back({node(l), LowerKind::ear, s, {a, d, c}, {}, {}, 1, static_cast<std::int32_t>(j)});
+        if (j == i + 1 && l == i + 2) {
+          const Point mpt = midpoint(a, d);
+          const float s1 = std::min(triangle_score(a, mpt, c), triangle_score(mpt, d, c));
+          if (s1 < 0 || !(mpt.x == (a.x + d.x) / 2)) continue;
+          lower_[k + 1] = LowerNode{mpt, (P[i] + P[l]) / 2, stair_[i].g, -1};
+          has_node[k + 1] = 1;
+          mv.push_back({k + 1, LowerKind::split_ear_in, s1, {a, mpt, c}, {mpt, d, c}, {}, 2,
+                        static_cast<std::int32_t>(j)});
+          lower_moves_[k + 1].push_back({node(l), LowerKind::split_ear_out, kStartScore, {}, {}, {}, 0, -1});
+        }
+      }
+    }
+  }
+  // Windows of upper points per node, and the reflex ring vertices nearby.
+  lo_.assign(lower_.size(), 0);
+  hi_.assign(lower_.size(), -1);
+  base_.assign(lower_.size() + 1, 0);
+  reflex_near_.assign(lower_.size(), {});
+  std::vector<double> ext(static_cast<std::size_t>(4 * m_));
+  for (std::int64_t x = 0; x < 4 * m_; ++x) ext[static_cast<std::size_t>(x)] = up_pos(x);
+  std::vector<std::int64_t> reflex_x;
+  for (std::int64_t x = 0; x < 4 * m_; ++x) {
+    const UpperPoint& u = up(x);
+    if (u.vertex >= 0 && u.fan < 0 && orient2d(b_.vertices[b_.edges[b_.prev_edge[u.vertex]].a], u.p,
+                                               b_.vertices[b_.edges[b_.next_edge[u.vertex]].b]) < 0)
+      reflex_x.push_back(x);
+  }
+  for (std::size_t k = 0; k < lower_.size(); ++k) {
+    if (!has_node[k]) {
+      base_[k + 1] = base_[k];
+      continue;
+    }
+    const double R = opt_.window * lower_[k].g;
+    lo_[k] = std::lower_bound(ext.begin(), ext.end(), lower_[k].pos - R) - ext.begin();
+    hi_[k] = (std::upper_bound(ext.begin(), ext.end(), lower_[k].pos + R) - ext.begin()) - 1;
+    base_[k + 1] = base_[k] + std::max<std::int64_t>(0, hi_[k] - lo_[k] + 1);
+    for (std::int64_t x : reflex_x)
+      if (x >= lo_[k] - 2 && x <= hi_[k] + 2) {
+        const auto v = static_cast<std::uint32_t>(up(x).vertex);
+        if (std::find(reflex_near_[k].begin(), reflex_near_[k].end(), v) == reflex_near_[k].end())
+          reflex_near_[k].push_back(v);
+      }
+  }
+}
+
+bool RingBand::covers_reflex(std::uint32_t node, const Point& a, const Point& b, const Point& c) const {
+  for (std::uint32_t v : reflex_near_[node]) {
+    const Point& p = b_.vertices[v];
+    if (p == a || p == b || p == c) continue;
+    if (orient2d(a, b, p) >= 0 && orient2d(b, c, p) >= 0 && orient2d(c, a, p) >= 0) return true;
+  }
+  return false;
+}
+
+float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
+                           std::vector<std::array<Point, 3>>* out) const {
+  const UpperPoint& u = up(x);
+  const UpperPoint& w = up(y);
+  const Point& L = lower_[node].p;
+  // Between x and y: only optional points, or exactly one cuttable vertex.
+  const std::int64_t nm = next_mandatory_[static_cast<std::size_t>(x % m_)] + (x / m_) * m_;
+  std::int64_t cut = -1;
+  if (nm < y) {
+    const UpperPoint& c = up(nm);
+    const std::int64_t nm2 = next_mandatory_[static_cast<std::size_t>(nm % m_)] + (nm / m_) * m_;
+    if (!c.cuttable || nm2 < y || u.fan >= 0 || w.fan >= 0) return kUnreached;
+    cut = nm;
+  }
+  if (u.p == w.p) {  // the two visits of a vertex with no ring point between
+    return (u.vertex >= 0 && u.vertex == w.vertex && cut < 0) ? kStartScore : kUnreached;
+  }
+  const double reach = opt_.max_reach * lower_[node].g;
+  if (dist(u.p, w.p) > reach) return kUnreached;
+  float s = triangle_score(u.p, w.p, L);
+  if (s < 0 || covers_reflex(node, u.p, w.p, L)) return kUnreached;
+  if (cut >= 0) {
+    const Point& v = up(cut).p;
+    s = std::min(s, triangle_score(u.p, v, w.p, 1));
+    if (s < 0) return kUnreached;
+    if (out) out->push_back({u.p, v, w.p});
+  }
+  if (u.fan >= 0 && u.fan == w.fan) {
+    const Point& v = b_.vertices[static_cast<std::uint32_t>(u.fan)];
+    s = std::min(s, triangle_score(v, w.p, u.p));
+    if (s < 0) return kUnreached;
+    if (out) out->push_back({v, w.p, u.p});
+  }
+  if (out) out->push_back({u.p, w.p, L});
+  return s;
+}
+
+float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
+                           std::vector<std::array<Point, 3>>* out) const {
+  const Point& U = up(x).p;
+  const Point& a = lower_[node].p;
+  const Point& c = lower_[mv.to].p;
+  if (dist(a, U) > opt_.max_reach * lower_[node].g) return kUnreached;
+  float s = std::min(mv.extra, triangle_score(a, U, c));
+  if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
+  if (out) {
+    out->push_back({a, U, c});
+    if (mv.fixed >= 1) out->push_back(mv.t0);
+    if (mv.fixed >= 2) out->push_back(mv.t1);
+    if (mv.fixed >= 3) out->push_back(mv.t2);
+  }
+  return s;
+}
+
+float RingBand::solve(std::int64_t x0, bool keep_back) {
+  value_.assign(static_cast<std::size_t>(base_.back()), kUnreached);
+  if (keep_back) back_.assign(static_cast<std::size_t>(base_.back()), Back{});
+  auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
+    if (x < lo_[k] || x > hi_[k]) return -1;
+    return base_[k] + (x - lo_[k]);
+  };
+  const std::int64_t s0 = at(0, x0);
+  if (s0 < 0) return kUnreached;
+  value_[static_cast<std::size_t>(s0)] = kStartScore;
+  const std::size_t last = lower_.size() - 1;
+  for (std::size_t k = 0; k <= last; ++k) {
+    if (hi_[k] < lo_[k]) continue;
+    const auto node = static_cast<std::uint32_t>(k);
+    for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
+      const float v = value_[static_cast<std::size_t>(at(k, x))];
+      if (v < 0) continue;
+      // Upper steps within this node: up to the next mandatory point (or
+      // the one after a cuttable vertex).
+      std::int64_t limit = next_mandatory_[static_cast<std::size_t>(x % m_)] + (x / m_) * m_;
+      if (up(limit).cuttable && up(x).fan < 0)
+        limit = next_mandatory_[static_cast<std::size_t>(limit % m_)] + (limit / m_) * m_;
+      limit = std::min({hi_[k], x + (up(x).fan >= 0 || up(x).vertex >= 0 ? 400 : 64), limit});
+      for (std::int64_t y = x + 1; y <= limit; ++y) {
+        const std::int64_t iy = at(k, y);
+        const float cur = value_[static_cast<std::size_t>(iy)];
+        if (cur >= v) continue;
+        const float s = std::min(v, upper_step(node, x, y, nullptr));
+        if (s > cur) {
+          value_[static_cast<std::size_t>(iy)] = s;
+          if (keep_back)
+            back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x), -1};
+        }
+      }
+      if (k == last) continue;
+      for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
+        const LowerMove& mv = lower_moves_[k][mi];
+        const std::int64_t it = at(mv.to, x);
+        if (it < 0) continue;
+        const float cur = value_[static_cast<std::size_t>(it)];
+        if (cur >= std::min(v, mv.extra)) continue;
+        const float s = std::min(v, lower_step(node, mv, x, nullptr));
+        if (s > cur) {
+          value_[static_cast<std::size_t>(it)] = s;
+          if (keep_back)
+            back_[static_cast<std::size_t>(it)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x),
+                                                   static_cast<std::int16_t>(mi)};
+        }
+      }
+    }
+  }
+  const std::int64_t e = at(last, x0 + m_);
+  return e < 0 ? kUnreached : value_[static_cast<std::size_t>(e)];
+}
+
+BandResult RingBand::reconstruct(std::int64_t x0) {
+  auto at = [&](std::size_t k, std::int64_t x) { return base_[k] + (x - lo_[k]); };
+  BandResult r;
+  std::vector<std::int64_t> used_x;           // upper points on the band boundary, reversed
+  std::vector<std::uint32_t> used_nodes;      // lower nodes, reversed
+  std::size_t k = lower_.size() - 1;
+  std::int64_t x = x0 + m_;
+  used_x.push_back(x);
+  used_nodes.push_back(static_cast<std::uint32_t>(k));
+  while (!(k == 0 && x == x0)) {
+    const Back bk = back_[static_cast<std::size_t>(at(k, x))];
+    if (bk.node < 0) throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
+    const auto pk = static_cast<std::size_t>(bk.node);
+    if (bk.move < 0) {
+      const std::size_t before = r.triangles.size();
+      upper_step(static_cast<std::uint32_t>(pk), bk.x, x, &r.triangles);
+      // A cut vertex lies between: it is on the boundary too.
+      const std::int64_t nm = next_mandatory_[static_cast<std::size_t>(bk.x % m_)] + (bk.x / m_) * m_;
+      if (nm < x) used_x.push_back(nm);
+      (void)before;
+      used_x.push_back(bk.x);
+    } else {
+      const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
+      lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
+      if (mv.notch >= 0) used_nodes.push_back(static_cast<std::uint32_t>(4 * mv.notch));
+      used_nodes.push_back(static_cast<std::uint32_t>(pk));
+    }
+    k = pk;
+    x = bk.x;
+  }
+  std::reverse(used_x.begin(), used_x.end());
+  std::reverse(used_nodes.begin(), used_nodes.end());
+  used_x.erase(std::unique(used_x.begin(), used_x.end()), used_x.end());
+  // Ring pieces between consecutive boundary points (ring points are not on
+  // the ring; the two visits of a fan vertex are one point).
+  std::vector<std::pair<Point, Point>> boundary;
+  std::int64_t prev = -1;
+  for (std::int64_t ux : used_x) {
+    if (up(ux).fan >= 0) continue;
+    if (prev >= 0 && !(up(prev).p == up(ux).p)) {
+      const UpperPoint& a = up(prev);
+      r.ring_pieces.push_back({a.p, up(ux).p, a.edge});
+      boundary.push_back({a.p, up(ux).p});
+    }
+    prev = ux;
+  }
+  // The staircase, reversed, and the optional midpoints used.
+  std::int32_t prev_stair = -1;
+  for (std::uint32_t node : used_nodes) {
+    const std::int32_t s = lower_[node].stair;
+    if (s < 0) continue;
+    if (prev_stair >= 0)
+      boundary.push_back({stair_[static_cast<std::size_t>(s)].p, stair_[static_cast<std::size_t>(prev_stair)].p});
+    const StairVertex& sv = stair_[static_cast<std::size_t>(s)];
+    if (sv.optional && static_cast<std::size_t>(s) < stair_.size() - 1)
+      r.used_midpoints.push_back({static_cast<std::uint32_t>(sv.owner), sv.owner_side});
+    prev_stair = s;
+  }
+  verify(r, boundary);
+  return r;
+}
+
+void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const {
+  struct PairHash {
+    std::size_t operator()(const std::pair<PointKey, PointKey>& k) const {
+      geometry::PointKeyHash h;
+      return h(k.first) * 0x9E3779B97F4A7C15ull ^ h(k.second);
+    }
+  };
+  std::unordered_map<std::pair<PointKey, PointKey>, int, PairHash> count;
+  count.reserve(r.triangles.size() * 4);
+  for (const auto& t : r.triangles) {
+    if (!geometry::nice_triangle(t[0], t[1], t[2]))
+      throw MeshingError("internal: ring band triangle at " + where(t[0]) + " is not counter-clockwise and non-obtuse",
+                         t[0]);
+    for (int q = 0; q < 3; ++q) {
+      int& c = count[{key_of(t[q]), key_of(t[(q + 1) % 3])}];
+      if (++c > 1)
+        throw MeshingError("ring band of ring " + std::to_string(ring_) + ": overlapping triangles at edge " +
+                               where(t[q]) + " -> " + where(t[(q + 1) % 3]),
+                           t[q]);
+    }
+  }
+  std::unordered_map<std::pair<PointKey, PointKey>, int, PairHash> expected;
+  for (const auto& [a, b] : boundary) expected[{key_of(a), key_of(b)}] += 1;
+  for (const auto& [e, c] : count) {
+    const bool reversed = count.count({e.second, e.first}) != 0;
+    if (reversed) continue;
+    auto it = expected.find(e);
+    if (it == expected.end() || it->second != 1) {
+      Point p;
+      std::memcpy(&p.x, &e.first.x, sizeof p.x);
+      std::memcpy(&p.y, &e.first.y, sizeof p.y);
+      throw MeshingError("ring band of ring " + std::to_string(ring_) +
+                             ": the triangles do not tile the band (an unmatched edge at " + where(p) + ")",
+                         p);
+    }
+    it->second = 0;
+  }
+  for (const auto& [e, c] : expected)
+    if (c != 0) {
+      Point p;
+      std::memcpy(&p.x, &e.first.x, sizeof p.x);
+      std::memcpy(&p.y, &e.first.y, sizeof p.y);
+      throw MeshingError("ring band of ring " + std::to_string(ring_) + ": a boundary piece at " + where(p) +
+                             " is not covered",
+                         p);
+    }
+}
+
+BandResult RingBand::run(RingBandReport* report) {
+  walk_ring();
+  build_upper();
+  build_lower();
+  // Start states: the upper points nearest the start vertex's ring position.
+  std::vector<std::int64_t> starts;
+  for (std::int64_t x = lo_[0]; x <= hi_[0]; ++x)
+    if (up(x).fan < 0) starts.push_back(x);
+  std::sort(starts.begin(), starts.end(), [&](std::int64_t a, std::int64_t b) {
+    return std::fabs(up_pos(a) - lower_[0].pos) < std::fabs(up_pos(b) - lower_[0].pos);
+  });
+  if (starts.size() > static_cast<std::size_t>(opt_.starts)) starts.resize(static_cast<std::size_t>(opt_.starts));
+  float best = kUnreached;
+  std::int64_t best_x = -1;
+  int tried = 0;
+  for (std::int64_t x0 : starts) {
+    ++tried;
+    const float s = solve(x0, false);
+    if (s > best) {
+      best = s;
+      best_x = x0;
+    }
+  }
+  if (report) {
+    report->min_angle = best;
+    report->starts_tried = tried;
+  }
+  if (best < 0) {
+    // Name the place where the program got stuck: the last staircase node
+    // any start reached.
+    solve(starts.empty() ? lo_[0] : starts[0], false);
+    std::size_t far = 0;
+    for (std::size_t k = 0; k < lower_.size(); ++k)
+      for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x)
+        if (value_[static_cast<std::size_t>(base_[k] + (x - lo_[k]))] >= 0) far = k;
+    const Point p = lower_[std::min(far + 2, lower_.size() - 1)].p;
+    throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
+                           " past the staircase point " + where(lower_[far].p) + " (next " + where(p) + ")",
+                       lower_[far].p);
+  }
+  solve(best_x, true);
+  return reconstruct(best_x);
+}
+
+}  // namespace
+
+BandResult ring_band(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
+                     const RingBandOptions& options, RingBandReport* report) {
+  RingBand band(tree, ring, stairs, options);
+  return band.run(report);
+}
+
+}  // namespace nicemesh::regions

@@ -1,0 +1,66 @@
+// The boundary band of a ring of any shape (paper sections 5 and 6.2): one
+// bottleneck dynamic program around the whole ring, between the ring (the
+// *upper* chain) and its staircase (the *lower* chain), as recorded in
+// ../shared/docs/CONSTRUCTIONS.md sections 1 and 3.
+//
+// Upper chain: the ring's vertices (mandatory) and, on every edge, optional
+// Steiner points: the perpendicular feet of the nearby staircase vertices,
+// their horizontal and vertical projections, and midpoints of the gaps
+// between those. Points on a slanted edge are exactly representable where
+// the input allows it (geometry/segment_point.hpp). At a vertex with a large
+// interior angle (reflex vertices) the chain visits the vertex twice with
+// optional *ring points* around it in between; a step between two ring
+// points also adds the fan triangle to the vertex, so the angle at the
+// vertex is split into pieces the score sees.
+//
+// Lower chain: the staircase vertices in ring direction (interior-cell side
+// midpoints optional), with *ears* at the staircase's notches (the triangle
+// on two staircase sides) and *split ears* (the same halved at the midpoint
+// of the shortcut; at a g x g notch, two 45-45-90 triangles).
+//
+// State (lower node, upper point): that segment is a mesh edge and the band
+// behind it is triangulated. Moves advance on the lower chain (a triangle on
+// a staircase side, an ear or a split ear) or on the upper chain (a triangle
+// on a ring piece, skipping optional points; at an acute vertex the *cut*:
+// the triangle on the two edge points around the vertex plus the triangle at
+// the vertex, so a sharp input angle stays in one triangle). The program
+// maximises the smallest angle, with every triangle non-obtuse by exact
+// tests; it is linear in the ring length (the windows are a few cell sides).
+//
+// The result is verified before it is returned: every triangle counter-
+// clockwise and non-obtuse (exact), every interior edge shared by exactly two
+// triangles, and the unshared edges exactly the ring pieces and the reversed
+// staircase. By the winding argument of check/checker.cpp the triangles then
+// tile the band exactly. Anything else throws MeshingError with the place.
+#pragma once
+
+#include "quadtree/refine.hpp"
+#include "regions/band.hpp"
+#include "regions/classify.hpp"
+
+namespace nicemesh::regions {
+
+struct RingBandOptions {
+  // How far along the ring, in sides of its cell, a staircase vertex may be
+  // joined to upper points.
+  double window = 6.0;
+  // Longest triangle side on the ring, in cell sides.
+  double max_reach = 3.5;
+  // Vertices with an interior angle above this (degrees) get ring points.
+  double fan_above = 185.0;
+  // Start states (cuts of the cyclic program) tried.
+  int starts = 4;
+};
+
+struct RingBandReport {
+  double min_angle = -1;  // smallest angle the program reached (degrees)
+  int starts_tried = 0;
+};
+
+// Triangulates the band of ring `ring` between the ring and its staircase.
+// Throws MeshingError with the location if no non-obtuse triangulation is
+// found or the verification fails.
+BandResult ring_band(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
+                     const RingBandOptions& options = {}, RingBandReport* report = nullptr);
+
+}  // namespace nicemesh::regions
