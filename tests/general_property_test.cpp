@@ -1,0 +1,433 @@
+// Property tests of the general engine on generated polygons with holes
+// (tests/gen/general_gen.hpp): every returned mesh must pass the exact
+// checker (G1, G2), keep every angle <= 90 degrees and >= min(25, smallest
+// input angle); the engine may instead refuse (UnsupportedError or
+// MeshingError), never return a bad mesh.
+//
+// Knobs (environment):
+//   NICEMESH_GENERAL_MIN_OK   how many of the moderate suite's domains must
+//                             mesh (default: the floor measured today, 1)
+//   NICEMESH_GENERAL_STRICT=1 refusals fail GeneralPropertySuite.AllFamilies
+//                             and the long run too (default: only bad meshes)
+//   NICEMESH_PROPERTY_COUNT, NICEMESH_PROPERTY_SEED   the long run:
+//     NICEMESH_PROPERTY_COUNT=10000 NICEMESH_PROPERTY_SEED=1000
+//       build/nicemesh_tests --gtest_also_run_disabled_tests --gtest_filter='*GeneralProperty10k*'
+// Every bad mesh (and, in strict mode, every refusal) is written to
+// <build>/general-property-failures/<family>-<seed>-<transform>.json
+// (earcut-style rings); reproduce with `build/nicemesh mesh <that file>`.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nicemesh/nicemesh.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gen/general_gen.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace gen = nicemesh::testgen::general;
+using gen::Family;
+using gen::GeneratedDomain;
+
+// G3's c of the general engine; an input corner smaller than that bounds the
+// mesh's smallest angle instead.
+constexpr double kMinAngle = 25.0;
+// The exact right-angle test is check().non_obtuse; the report's
+// floating-point angles may show 90 + a few ulps for an exact right angle.
+constexpr double kMaxAngle = 90.0 + 1e-9;
+// An unsplit input corner reappears in the mesh, recomputed from rounded
+// differences: allow that rounding below the input angle.
+constexpr double kAngleSlack = 1e-7;
+
+std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
+  const char* v = std::getenv(name);
+  if (v == nullptr || *v == '\0') return fallback;
+  return std::strtoull(v, nullptr, 10);
+}
+
+bool strict() {
+  const char* v = std::getenv("NICEMESH_GENERAL_STRICT");
+  return v != nullptr && std::string(v) == "1";
+}
+
+fs::path failure_dir() { return fs::path(NICEMESH_BINARY_DIR) / "general-property-failures"; }
+
+enum class Kind { meshed, refused, bad, generator_bug };
+
+struct Outcome {
+  Kind kind = Kind::meshed;
+  std::string message;  // empty when meshed
+  double seconds = 0;
+};
+
+// Meshes one generated domain and checks every property; the failed
+// properties are the message.
+Outcome run_one(const GeneratedDomain& g) {
+  Outcome out;
+  if (const std::string problem = gen::generator_problem(g); !problem.empty()) {
+    out.kind = Kind::generator_bug;
+    out.message = "GENERATOR BUG (not an engine failure): " + problem;
+    return out;
+  }
+  const nicemesh::Domain domain = g.domain();
+  nicemesh::Result result;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    result = nicemesh::mesh(domain);
+  } catch (const nicemesh::MeshingError& e) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "MeshingError at (" << e.where().x << ", " << e.where().y << "): " << e.what();
+    out.kind = Kind::refused;
+    out.message = s.str();
+  } catch (const nicemesh::UnsupportedError& e) {
+    out.kind = Kind::refused;
+    out.message = std::string("UnsupportedError: ") + e.what();
+  } catch (const nicemesh::InputError& e) {
+    out.kind = Kind::bad;
+    out.message = std::string("InputError on a domain that validate() accepts: ") + e.what();
+  } catch (const std::exception& e) {
+    out.kind = Kind::bad;
+    out.message = std::string("unexpected exception: ") + e.what();
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (out.kind != Kind::meshed) return out;
+
+  std::ostringstream s;
+  s.precision(10);
+  bool ok = true;
+  auto fail = [&]() -> std::ostringstream& {
+    s << (ok ? "" : "; ");
+    ok = false;
+    return s;
+  };
+  const nicemesh::CheckReport check = nicemesh::check(domain, result.mesh);
+  if (!check.ok()) {
+    fail() << "check() failed: valid=" << check.valid << " non_obtuse=" << check.non_obtuse
+           << " obtuse_triangles=" << check.obtuse_triangles << "; problems:";
+    const std::size_t shown = std::min<std::size_t>(check.problems.size(), 5);
+    for (std::size_t k = 0; k < shown; ++k) s << "\n    " << check.problems[k];
+    if (check.problems.size() > shown) s << "\n    ... " << check.problems.size() - shown << " more";
+  }
+  const double min_bound = std::min(kMinAngle, g.min_angle_deg) - kAngleSlack;
+  if (!(result.report.min_angle_deg >= min_bound))
+    fail() << "min angle " << result.report.min_angle_deg << " < min(25, smallest input angle "
+           << g.min_angle_deg << ") degrees";
+  if (!(result.report.max_angle_deg <= kMaxAngle))
+    fail() << "max angle " << result.report.max_angle_deg << " > 90 degrees";
+  if (result.mesh.triangles.empty()) fail() << "empty mesh";
+  if (!ok) {
+    out.kind = Kind::bad;
+    out.message = s.str();
+  }
+  return out;
+}
+
+// Writes the reproducer and returns the full failure message.
+std::string report_failure(const GeneratedDomain& g, const Outcome& o) {
+  const std::string json = gen::rings_json(g);
+  const fs::path file = failure_dir() / (g.name + ".json");
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  std::ofstream(file) << json << "\n";
+  std::ostringstream s;
+  s << g.name << " (" << g.description << "):\n  " << o.message << "\n  reproduce: " << NICEMESH_CLI
+    << " mesh " << file.string()
+    << "\n  domain: " << (json.size() > 2000 ? json.substr(0, 2000) + "..." : json);
+  return s.str();
+}
+
+struct Tally {
+  std::size_t meshed = 0, refused = 0, bad = 0, generator_bugs = 0;
+  double seconds = 0;
+  std::string first_refusal;
+  std::vector<std::uint64_t> refused_seeds;  // the first few, to reproduce
+  std::size_t total() const { return meshed + refused + bad + generator_bugs; }
+};
+
+std::string table(const std::map<std::string, Tally>& tally) {
+  std::ostringstream s;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-16s %6s %7s %5s %6s %8s  %s\n", "family", "meshed", "refused", "bad",
+                "genbug", "seconds", "first refusal");
+  s << line;
+  Tally sum;
+  for (const auto& [family, t] : tally) {
+    std::string first = t.first_refusal.substr(0, 110);
+    std::snprintf(line, sizeof line, "%-16s %6zu %7zu %5zu %6zu %8.2f  ", family.c_str(), t.meshed, t.refused,
+                  t.bad, t.generator_bugs, t.seconds);
+    s << line << first << "\n";
+    sum.meshed += t.meshed;
+    sum.refused += t.refused;
+    sum.bad += t.bad;
+    sum.generator_bugs += t.generator_bugs;
+    sum.seconds += t.seconds;
+  }
+  std::snprintf(line, sizeof line, "%-16s %6zu %7zu %5zu %6zu %8.2f\n", "TOTAL", sum.meshed, sum.refused,
+                sum.bad, sum.generator_bugs, sum.seconds);
+  s << line;
+  return s.str();
+}
+
+struct Case {
+  Family family;
+  std::uint64_t seed;
+};
+
+// Runs the cases; a bad mesh or a generator bug always fails the test, a
+// refusal only when refusals_fail. Returns the tally.
+std::map<std::string, Tally> run_cases(const std::vector<Case>& cases, bool refusals_fail,
+                                       std::size_t max_printed,
+                                       std::vector<std::string>* failing_names = nullptr) {
+  std::map<std::string, Tally> tally;
+  std::size_t printed = 0;
+  for (const Case& c : cases) {
+    const GeneratedDomain g = gen::generate_general(c.family, c.seed);
+    const Outcome o = run_one(g);
+    Tally& t = tally[gen::family_name(c.family)];
+    t.seconds += o.seconds;
+    bool failed = false;
+    switch (o.kind) {
+      case Kind::meshed:
+        ++t.meshed;
+        break;
+      case Kind::refused:
+        ++t.refused;
+        if (t.first_refusal.empty()) t.first_refusal = g.name + ": " + o.message;
+        if (t.refused_seeds.size() < 30) t.refused_seeds.push_back(c.seed);
+        failed = refusals_fail;
+        break;
+      case Kind::bad:
+        ++t.bad;
+        failed = true;
+        break;
+      case Kind::generator_bug:
+        ++t.generator_bugs;
+        failed = true;
+        break;
+    }
+    if (!failed) continue;
+    if (failing_names != nullptr) failing_names->push_back(g.name);
+    const std::string message = report_failure(g, o);
+    if (++printed <= max_printed) ADD_FAILURE() << message;
+  }
+  return tally;
+}
+
+Tally sum_of(const std::map<std::string, Tally>& tally) {
+  Tally sum;
+  for (const auto& [family, t] : tally) {
+    sum.meshed += t.meshed;
+    sum.refused += t.refused;
+    sum.bad += t.bad;
+    sum.generator_bugs += t.generator_bugs;
+  }
+  return sum;
+}
+
+// --- the generator itself ----------------------------------------------------
+
+TEST(GeneralGenerators, ProduceValidDomains) {
+  for (Family f : gen::all_families())
+    for (std::uint64_t seed = 0; seed < 50; ++seed)
+      for (gen::Transform t : gen::all_transforms()) {
+        const GeneratedDomain g = gen::generate_general(f, seed, t);
+        EXPECT_EQ(gen::generator_problem(g), "")
+            << g.name << " (" << g.description << "): " << gen::rings_json(g);
+        EXPECT_GE(g.rings.front().size(), 3u) << g.name;
+      }
+}
+
+TEST(GeneralGenerators, AreDeterministicAndTransformTheSameDomain) {
+  for (Family f : gen::all_families())
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+      const GeneratedDomain a = gen::generate_general(f, seed, gen::Transform::none);
+      ASSERT_EQ(gen::rings_json(a), gen::rings_json(gen::generate_general(f, seed, gen::Transform::none)))
+          << a.name;
+      const GeneratedDomain off = gen::generate_general(f, seed, gen::Transform::offset_1e6);
+      const GeneratedDomain tiny = gen::generate_general(f, seed, gen::Transform::scale_1e_minus6);
+      ASSERT_EQ(off.rings.size(), a.rings.size());
+      ASSERT_EQ(tiny.rings.size(), a.rings.size());
+      for (std::size_t r = 0; r < a.rings.size(); ++r) {
+        ASSERT_EQ(off.rings[r].size(), a.rings[r].size());
+        for (std::size_t k = 0; k < a.rings[r].size(); ++k) {
+          EXPECT_EQ(off.rings[r][k].x, a.rings[r][k].x + 1e6) << a.name;
+          EXPECT_EQ(tiny.rings[r][k].y, a.rings[r][k].y * 1e-6) << a.name;
+        }
+      }
+      // The smallest angle survives the transforms (up to rounding).
+      EXPECT_NEAR(off.min_angle_deg, a.min_angle_deg, 1e-3) << a.name;
+      EXPECT_NEAR(tiny.min_angle_deg, a.min_angle_deg, 1e-6) << a.name;
+    }
+  // The default transform cycles with the seed.
+  EXPECT_EQ(gen::generate_general(Family::comb, 4).transform, gen::Transform::offset_1e6);
+  EXPECT_EQ(gen::generate_general(Family::comb, 5).transform, gen::Transform::scale_1e_minus6);
+}
+
+// Each family has the feature it is named for, in a good share of seeds.
+TEST(GeneralGenerators, FamiliesHaveTheirFeatures) {
+  constexpr std::uint64_t kSeeds = 50;
+  auto each = [&](Family f, auto&& fn) {
+    for (std::uint64_t seed = 0; seed < kSeeds; ++seed)
+      fn(gen::generate_general(f, seed, gen::Transform::none));
+  };
+  int with_holes = 0, with_many_holes = 0;
+  each(Family::star_holes, [&](const GeneratedDomain& g) {
+    with_holes += g.rings.size() > 1;
+    with_many_holes += g.rings.size() > 3;
+  });
+  EXPECT_GT(with_holes, 40);
+  EXPECT_GT(with_many_holes, 5);
+
+  double moderate_min = 360;
+  int moderate_holes = 0;
+  each(Family::moderate, [&](const GeneratedDomain& g) {
+    moderate_min = std::min(moderate_min, g.min_angle_deg);
+    moderate_holes += g.rings.size() > 1;
+    // No near-collinear corners either: every corner at least 5 degrees
+    // away from 180.
+    for (const auto& ring : g.rings)
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const auto& p = ring[(k + ring.size() - 1) % ring.size()];
+        const auto& v = ring[k];
+        const auto& q = ring[(k + 1) % ring.size()];
+        const double turn = std::abs(std::atan2((v.x - p.x) * (q.y - v.y) - (v.y - p.y) * (q.x - v.x),
+                                                (v.x - p.x) * (q.x - v.x) + (v.y - p.y) * (q.y - v.y)));
+        EXPECT_GT(turn, 4.9 * 3.14159265358979 / 180) << g.name;
+      }
+  });
+  EXPECT_GE(moderate_min, 60.0);
+  EXPECT_LT(moderate_min, 80.0);  // and it does get near the bound
+  EXPECT_GT(moderate_holes, 20);
+
+  double spike_lo = 360, spike_hi = 0;
+  each(Family::spike, [&](const GeneratedDomain& g) {
+    spike_lo = std::min(spike_lo, g.min_angle_deg);
+    spike_hi = std::max(spike_hi, g.min_angle_deg);
+  });
+  EXPECT_LT(spike_lo, 3.0);
+  EXPECT_GT(spike_hi, 15.0);
+
+  // Slits: an edge shorter than 1e-2 of the extent; near-collinear runs: a
+  // corner turning by less than 1e-4 radians (but more than 0).
+  auto shortest_relative_edge = [](const GeneratedDomain& g) {
+    double lo = 1e300, hi = -1e300, shortest = 1e300;
+    for (const auto& ring : g.rings)
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const auto& a = ring[k];
+        const auto& b = ring[(k + 1) % ring.size()];
+        lo = std::min({lo, a.x, a.y});
+        hi = std::max({hi, a.x, a.y});
+        shortest = std::min(shortest, std::hypot(a.x - b.x, a.y - b.y));
+      }
+    return shortest / (hi - lo);
+  };
+  int thin = 0;
+  each(Family::slit, [&](const GeneratedDomain& g) { thin += shortest_relative_edge(g) < 1e-2; });
+  EXPECT_GT(thin, 40);
+  int nearly_straight = 0;
+  each(Family::near_collinear, [&](const GeneratedDomain& g) {
+    const auto& ring = g.rings.front();
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const auto& p = ring[(k + ring.size() - 1) % ring.size()];
+      const auto& v = ring[k];
+      const auto& q = ring[(k + 1) % ring.size()];
+      const double turn = std::abs(std::atan2((v.x - p.x) * (q.y - v.y) - (v.y - p.y) * (q.x - v.x),
+                                              (v.x - p.x) * (q.x - v.x) + (v.y - p.y) * (q.y - v.y)));
+      if (turn < 1e-4) {
+        ++nearly_straight;
+        break;
+      }
+    }
+  });
+  EXPECT_GT(nearly_straight, 40);
+  int many_teeth = 0;
+  each(Family::comb, [&](const GeneratedDomain& g) { many_teeth += g.rings.front().size() > 40; });
+  EXPECT_GT(many_teeth, 10);
+}
+
+// --- meshing ------------------------------------------------------------------
+
+// The moderate family (every angle >= 60 degrees): the first target of the
+// general engine. Bad meshes always fail; fewer than NICEMESH_GENERAL_MIN_OK
+// meshed domains fail too (default: the measured floor; target: all).
+TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
+  constexpr std::uint64_t kSeeds = 40;
+  std::vector<Case> cases;
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
+  // The default is the floor measured today (1 of 40, see README "Status");
+  // the target is all of them.
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 1);
+  const auto tally = run_cases(cases, false, 20);
+  const std::string summary = table(tally);
+  std::printf("%s", summary.c_str());
+  const Tally sum = sum_of(tally);
+  EXPECT_EQ(sum.bad, 0u) << "bad meshes (reproducers in " << failure_dir().string() << ")\n" << summary;
+  EXPECT_EQ(sum.generator_bugs, 0u);
+  EXPECT_GE(sum.meshed, min_ok) << "only " << sum.meshed << " of " << cases.size()
+                                << " moderate domains meshed (NICEMESH_GENERAL_MIN_OK=" << min_ok << ")\n"
+                                << summary;
+}
+
+// Every family, 6 seeds each (two per transform). Bad meshes fail; refusals
+// fail only with NICEMESH_GENERAL_STRICT=1.
+TEST(GeneralPropertySuite, AllFamilies) {
+  constexpr std::uint64_t kSeeds = 6;
+  std::vector<Case> cases;
+  for (Family f : gen::all_families())
+    for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({f, 100 + seed});
+  const auto tally = run_cases(cases, strict(), 20);
+  const std::string summary = table(tally);
+  std::printf("%s", summary.c_str());
+  const Tally sum = sum_of(tally);
+  EXPECT_EQ(sum.bad, 0u) << summary;
+  EXPECT_EQ(sum.generator_bugs, 0u) << summary;
+  if (strict()) {
+    EXPECT_EQ(sum.refused, 0u) << summary;
+  }
+}
+
+// The long run over every family (families interleaved, seeds from
+// NICEMESH_PROPERTY_SEED). Prints every failing case's name
+// (<family>-<seed>-<transform>) so it can be reproduced with
+// generate_general(family, seed) or from the written JSON.
+TEST(DISABLED_GeneralProperty10k, RunMany) {
+  const std::uint64_t count = env_u64("NICEMESH_PROPERTY_COUNT", 10000);
+  const std::uint64_t seed0 = env_u64("NICEMESH_PROPERTY_SEED", 1000);
+  const auto& families = gen::all_families();
+  std::vector<Case> cases;
+  for (std::uint64_t i = 0; i < count; ++i)
+    cases.push_back({families[i % families.size()], seed0 + i / families.size()});
+  std::vector<std::string> failing;
+  const auto tally = run_cases(cases, strict(), 20, &failing);
+  const std::string summary = table(tally);
+  std::printf("general property run of %llu domains from seed %llu:\n%s",
+              static_cast<unsigned long long>(count), static_cast<unsigned long long>(seed0),
+              summary.c_str());
+  for (const auto& [family, t] : tally) {
+    if (t.refused_seeds.empty()) continue;
+    std::printf("%s refused seeds (first %zu):", family.c_str(), t.refused_seeds.size());
+    for (std::uint64_t seed : t.refused_seeds) std::printf(" %llu", static_cast<unsigned long long>(seed));
+    std::printf("\n");
+  }
+  if (!failing.empty()) {
+    std::printf("failing cases (%zu; reproducers in %s):\n", failing.size(), failure_dir().string().c_str());
+    for (const auto& name : failing) std::printf("  %s\n", name.c_str());
+  }
+  const Tally sum = sum_of(tally);
+  EXPECT_EQ(sum.bad + sum.generator_bugs + (strict() ? sum.refused : 0), 0u) << summary;
+}
+
+}  // namespace
