@@ -301,10 +301,14 @@ void RingBand::build_upper() {
       for (int div : {k0, k0 + 1, std::max(k0 + 2, static_cast<int>(std::ceil(theta / 60.0)))})
         for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
       double to_stair = std::numeric_limits<double>::infinity();
-      for (const StairVertex& sv : near_stairs(a, 3.0 * gv)) {
+      const std::vector<StairVertex> around = near_stairs(a, 3.0 * gv);
+      for (const StairVertex& sv : around) to_stair = std::min(to_stair, dist(sv.p, a));
+      for (const StairVertex& sv : around) {
+        // Ring points stay in the band: no farther out than the nearest
+        // staircase vertices.
         const double d = dist(sv.p, a);
-        to_stair = std::min(to_stair, d);
-        radii.push_back(d);
+        if (d > 1.3 * to_stair) continue;
+        radii.push_back(std::min(d, to_stair));
         double phi = (din - std::atan2(sv.p.y - a.y, sv.p.x - a.x)) * 180.0 / kPi;
         while (phi < 0) phi += 360.0;
         while (phi >= 360.0) phi -= 360.0;

@@ -47,9 +47,9 @@ struct RingBandOptions {
   // Longest triangle side on the ring, in cell sides.
   double max_reach = 3.5;
   // Vertices with an interior angle above this (degrees) get ring points.
-  double fan_above = 185.0;
+  double fan_above = 200.0;
   // Start states (cuts of the cyclic program) tried.
-  int starts = 4;
+  int starts = 12;
 };
 
 struct RingBandReport {
