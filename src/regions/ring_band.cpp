@@ -667,12 +667,10 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     if (bk.node < 0) throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
     const auto pk = static_cast<std::size_t>(bk.node);
     if (bk.move < 0) {
-      const std::size_t before = r.triangles.size();
       upper_step(static_cast<std::uint32_t>(pk), bk.x, x, &r.triangles);
       // A cut vertex lies between: it is on the boundary too.
       const std::int64_t nm = next_mandatory_[static_cast<std::size_t>(bk.x % m_)] + (bk.x / m_) * m_;
       if (nm < x) used_x.push_back(nm);
-      (void)before;
       used_x.push_back(bk.x);
     } else {
       const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
