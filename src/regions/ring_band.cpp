@@ -64,7 +64,7 @@ struct LowerNode {
   Point p;
   double pos = 0;          // unwrapped arc length of the nearest ring point
   double g = 0;            // cell size
-  std::int32_t stair = -1; // staircase vertex (rotated index), -1 for a split-ear midpoint
+  std::int32_t stair = -1; // staircase vertex (rotated index), -1 for a split-ear or tent point
 };
 
 enum class LowerKind : std::uint8_t { side, ear, split_ear_in, split_ear_out, tent };
