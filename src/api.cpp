@@ -128,14 +128,8 @@ Result mesh(const Domain& domain, const Options& options) {
   // at least c) that is c. Never return a mesh that breaks it.
   if (result.report.min_angle_deg < kMinAngleGuarantee) {
     std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
-    for (std::uint32_t v = 0; v < boundary.vertices.size(); ++v) {
-      const Point& p = boundary.vertices[v];
-      const Point& u = boundary.vertices[boundary.edges[boundary.prev_edge[v]].a];
-      const Point& w = boundary.vertices[boundary.edges[boundary.next_edge[v]].b];
-      double beta = geometry::angle_deg(p, u, w);
-      if (geometry::orient2d(u, p, w) < 0) beta = 360.0 - beta;
-      input_angle.emplace(geometry::key_of(p), beta);
-    }
+    for (std::uint32_t v = 0; v < boundary.vertices.size(); ++v)
+      input_angle.emplace(geometry::key_of(boundary.vertices[v]), boundary.interior_angle_deg(v));
     for (const auto& t : result.mesh.triangles)
       for (int q = 0; q < 3; ++q) {
         const Point& o = result.mesh.vertices[t[q]];

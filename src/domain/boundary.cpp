@@ -1,5 +1,7 @@
 #include "domain/boundary.hpp"
 
+#include "geometry/predicates.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,12 +37,26 @@ Boundary::Boundary(const ValidDomain& d) : vertices(d.points) {
   }
 }
 
+double Boundary::interior_angle_deg(std::uint32_t v) const {
+  const Point& p = vertices[v];
+  const Point& u = vertices[edges[prev_edge[v]].a];
+  const Point& w = vertices[edges[next_edge[v]].b];
+  const double ux = u.x - p.x, uy = u.y - p.y, wx = w.x - p.x, wy = w.y - p.y;
+  double a = std::atan2(wx * uy - wy * ux, wx * ux + wy * uy) * (180.0 / 3.14159265358979323846);
+  if (a <= 0) a += 360.0;
+  // The side of 180 degrees from the exact turn (the rounded atan2 may
+  // disagree for nearly straight vertices).
+  const int turn = geometry::orient2d(u, p, w);
+  if (turn > 0 && a >= 180.0) a = std::nextafter(180.0, 0.0);
+  if (turn < 0 && a <= 180.0) a = std::nextafter(180.0, 360.0);
+  if (turn == 0 && geometry::dot_sign(p, u, w) < 0) a = 180.0;
+  return a;
+}
+
 double squared_distance_to_segment(const Point& p, const Point& a, const Point& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double qx = a.x + t * dx - p.x, qy = a.y + t * dy - p.y;
+  if (a == b) return (p.x - a.x) * (p.x - a.x) + (p.y - a.y) * (p.y - a.y);
+  const SegmentFoot f = closest_on_segment(p, a, b);
+  const double qx = f.q.x - p.x, qy = f.q.y - p.y;
   return qx * qx + qy * qy;
 }
 

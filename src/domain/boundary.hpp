@@ -4,6 +4,7 @@
 
 #include "domain/valid_domain.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,12 +26,35 @@ struct Boundary {
   Point lo{}, hi{};                       // bounding box
 
   explicit Boundary(const ValidDomain& d);
+  // Interior angle of the domain at vertex v, degrees in (0, 360): from the
+  // outgoing edge counter-clockwise to the incoming one. Convex (< 180),
+  // straight and reflex (> 180) are decided exactly; the value is floating
+  // point.
+  double interior_angle_deg(std::uint32_t v) const;
   bool edges_adjacent(std::uint32_t e, std::uint32_t f) const {
     const auto& x = edges[e];
     const auto& y = edges[f];
     return x.a == y.a || x.a == y.b || x.b == y.a || x.b == y.b;
   }
 };
+
+// Parameter t of the perpendicular foot of p on the line a + t (b - a)
+// (floating point, a != b).
+inline double foot_parameter(const Point& p, const Point& a, const Point& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+}
+
+// The point of the segment [a, b] nearest to p, and its parameter (floating
+// point, a != b).
+struct SegmentFoot {
+  double t = 0;
+  Point q;
+};
+inline SegmentFoot closest_on_segment(const Point& p, const Point& a, const Point& b) {
+  const double t = std::clamp(foot_parameter(p, a, b), 0.0, 1.0);
+  return {t, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}};
+}
 
 // Squared distance from p to the segment [a, b] (floating point, for sizing
 // decisions only; topology uses exact predicates).

@@ -19,6 +19,19 @@ FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& 
   for (std::uint32_t e = 0; e < root.edges; ++e) pool_.push_back(e);
   for (std::uint32_t v = 0; v < root.verts; ++v) pool_.push_back(v);
   status_.push_back(CentreStatus::unknown);
+  // Acute vertices, for acute_wedge_too_coarse. The tip (within a quarter
+  // of the shorter edge) is left to the band's cut, else the rule would
+  // refine towards the vertex without end.
+  acute_tips_.assign(boundary_.vertices.size(), AcuteTip{});
+  for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) {
+    const double theta = boundary_.interior_angle_deg(v);
+    if (theta >= 90.0) continue;
+    const Point& p = boundary_.vertices[v];
+    const Point& u = boundary_.vertices[boundary_.edges[boundary_.prev_edge[v]].a];
+    const Point& w = boundary_.vertices[boundary_.edges[boundary_.next_edge[v]].b];
+    acute_tips_[v] = {std::tan(theta * (3.14159265358979323846 / 360.0)),
+                      0.25 * std::min(std::hypot(u.x - p.x, u.y - p.y), std::hypot(w.x - p.x, w.y - p.y))};
+  }
   tree.on_split = [this](std::uint32_t p, const std::array<std::uint32_t, 4>& kids) { on_split(p, kids); };
 }
 
@@ -65,24 +78,16 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
   if (ee.b == fe.a) v = ee.b;
   else if (fe.b == ee.a) v = fe.b;
   else return false;
+  const AcuteTip& tip = acute_tips_[v];
+  if (tip.half_tan == 0) return false;  // not an acute vertex
   const Point& p = boundary_.vertices[v];
-  const Point& u = boundary_.vertices[boundary_.edges[boundary_.prev_edge[v]].a];
-  const Point& w = boundary_.vertices[boundary_.edges[boundary_.next_edge[v]].b];
-  const double ux = u.x - p.x, uy = u.y - p.y, wx = w.x - p.x, wy = w.y - p.y;
-  const double cross = wx * uy - wy * ux, dot = wx * ux + wy * uy;
-  if (!(cross > 0 && dot > 0)) return false;  // not acute (convex with angle < 90)
-  const double half_tan = std::tan(0.5 * std::atan2(cross, dot));
   const CellKey& k = tree.cells()[c].key;
   const Point lo = tree.lower_left(k);
   const double g = tree.size(k);
   const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
   const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
   const double d = std::hypot(dx, dy);
-  // Not near the vertex itself: the tip (within a quarter of the shorter
-  // edge) is left to the band's cut, else the rule would refine towards v
-  // without end.
-  const double reach = 0.25 * std::min(std::hypot(ux, uy), std::hypot(wx, wy));
-  return d >= g && d >= reach && g > 0.7 * d * half_tan;
+  return d >= g && d >= tip.keep_out && g > 0.7 * d * tip.half_tan;
 }
 
 bool FeatureTree::wants_split(std::uint32_t c) {

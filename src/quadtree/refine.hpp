@@ -102,6 +102,13 @@ class FeatureTree {
   std::vector<Features> features_;
   std::vector<std::uint32_t> pool_;
   std::vector<CentreStatus> status_;
+  // Per vertex: tan(theta / 2) of an acute vertex (0 for the others) and the
+  // distance within which the wedge rule leaves its cells alone.
+  struct AcuteTip {
+    double half_tan = 0;
+    double keep_out = 0;
+  };
+  std::vector<AcuteTip> acute_tips_;
   std::uint32_t refined_upto_ = 0;
 };
 

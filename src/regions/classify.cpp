@@ -90,12 +90,7 @@ int Classifier::side_away_from_boundary(std::uint32_t c) const {
   double best = std::numeric_limits<double>::infinity();
   Point near{};
   for (std::uint32_t e : ft_.edges_near(c)) {
-    const Point& a = b.vertices[b.edges[e].a];
-    const Point& q = b.vertices[b.edges[e].b];
-    const double dx = q.x - a.x, dy = q.y - a.y;
-    double t = ((o.x - a.x) * dx + (o.y - a.y) * dy) / (dx * dx + dy * dy);
-    t = std::clamp(t, 0.0, 1.0);
-    const Point f{a.x + t * dx, a.y + t * dy};
+    const Point f = detail::closest_on_segment(o, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]).q;
     const double d = std::hypot(f.x - o.x, f.y - o.y);
     if (d < best) {
       best = d;

@@ -67,16 +67,17 @@ struct LowerNode {
   std::int32_t stair = -1; // staircase vertex (rotated index), -1 for a split-ear or tent point
 };
 
-enum class LowerKind : std::uint8_t { side, ear, split_ear_in, split_ear_out, tent };
-
+// A step along the lower chain to node `to`, with the triangles it fixes
+// besides the one on the upper point (ears, split ears, tents).
 struct LowerMove {
   std::uint32_t to;
-  LowerKind kind;
-  float extra;  // score of the fixed triangles of the move (ears)
-  std::array<Point, 3> t0{}, t1{}, t2{};
-  int fixed = 0;  // number of fixed triangles (0 to 3)
-  std::int32_t notch = -1;  // ears: the staircase vertex cut off (still on the band boundary)
+  float extra = kStartScore;  // smallest angle of the fixed triangles
+  std::array<std::array<Point, 3>, 3> fixed{};
+  int fixed_count = 0;
+  std::int32_t notch = -1;  // the staircase corner cut off (still on the band boundary)
 };
+
+LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
 
 struct Back {
   std::int32_t node = -1;
@@ -90,7 +91,7 @@ class RingBand {
            const RingBandOptions& options)
       : tree_(tree), b_(tree.boundary()), ring_(ring), stairs_(stairs), opt_(options) {}
 
-  BandResult run(RingBandReport* report);
+  BandResult run();
 
  private:
   struct Foot {
@@ -103,7 +104,6 @@ class RingBand {
   Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const;
   void build_upper();
   void build_lower();
-  double interior_angle(std::uint32_t v) const;
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
@@ -114,6 +114,9 @@ class RingBand {
   float lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
                    std::vector<std::array<Point, 3>>* out) const;
   float solve(std::int64_t x0, bool keep_back);
+  // Index of state (lower node k, upper point x) in value_ / back_; x must
+  // lie in node k's window.
+  std::int64_t state(std::size_t k, std::int64_t x) const { return base_[k] + (x - lo_[k]); }
   BandResult reconstruct(std::int64_t x0);
   void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
 
@@ -170,47 +173,26 @@ void RingBand::walk_ring() {
 RingBand::Foot RingBand::nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const {
   const auto& qt = tree_.quadtree();
   Foot best;
+  auto consider = [&](std::uint32_t e) {
+    const detail::SegmentFoot f = detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
+    const double d = dist(f.q, p);
+    if (d < best.d) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
+  };
   if (nearby_edges) nearby_edges->clear();
+  // The nearest edge of a cell's (or an ancestor's) list is the nearest
+  // edge: the list holds every edge within reach of the cell.
   for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
     bool any = false;
     for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
       if (b_.edges[e].ring != ring_) continue;
       any = true;
       if (nearby_edges) nearby_edges->push_back(e);
-      const Point& a = b_.vertices[b_.edges[e].a];
-      const Point& q = b_.vertices[b_.edges[e].b];
-      const double dx = q.x - a.x, dy = q.y - a.y;
-      const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-      const double d = std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
-      if (d < best.d) best = {static_cast<std::uint32_t>(order_of_edge_[e]), t, d};
+      consider(e);
     }
     if (any) return best;
   }
-  for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
-    const std::uint32_t e = ring_edges_[k];
-    const Point& a = b_.vertices[b_.edges[e].a];
-    const Point& q = b_.vertices[b_.edges[e].b];
-    const double dx = q.x - a.x, dy = q.y - a.y;
-    const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-    const double d = std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
-    if (d < best.d) best = {static_cast<std::uint32_t>(k), t, d};
-  }
+  for (std::uint32_t e : ring_edges_) consider(e);
   return best;
-}
-
-// Interior angle of the domain at ring vertex v, degrees in (0, 360).
-double RingBand::interior_angle(std::uint32_t v) const {
-  const Point& p = b_.vertices[v];
-  const Point& u = b_.vertices[b_.edges[b_.prev_edge[v]].a];
-  const Point& w = b_.vertices[b_.edges[b_.next_edge[v]].b];
-  const double ux = u.x - p.x, uy = u.y - p.y, wx = w.x - p.x, wy = w.y - p.y;
-  // From the outgoing direction counter-clockwise to the incoming one.
-  double a = std::atan2(wx * uy - wy * ux, wx * ux + wy * uy) * 180.0 / kPi;
-  if (a <= 0) a += 360.0;
-  const int turn = orient2d(u, p, w);
-  if (turn > 0 && a >= 180.0) a = std::nextafter(180.0, 0.0);
-  if (turn < 0 && a <= 180.0) a = std::nextafter(180.0, 360.0);
-  return a;
 }
 
 std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
@@ -254,7 +236,7 @@ void RingBand::build_upper() {
       const Point& a = b_.vertices[b_.edges[e].a];
       const Point& q = b_.vertices[b_.edges[e].b];
       const double dx = q.x - a.x, dy = q.y - a.y;
-      const double t = ((sv.p.x - a.x) * dx + (sv.p.y - a.y) * dy) / (dx * dx + dy * dy);
+      const double t = detail::foot_parameter(sv.p, a, q);
       const double d = std::fabs((sv.p.x - a.x) * dy - (sv.p.y - a.y) * dx) / std::hypot(dx, dy);
       if (t > 0 && t < 1 && d <= reach) cand[k].push_back({t, sv.g});
       if (dy != 0) {
@@ -275,7 +257,7 @@ void RingBand::build_upper() {
     const Point& a = b_.vertices[v];
     const Point& q = b_.vertices[b_.edges[e].b];
     const double len = start_pos_[k + 1] - start_pos_[k];
-    const double theta = interior_angle(v);
+    const double theta = b_.interior_angle_deg(v);
     UpperPoint vp;
     vp.p = a;
     vp.pos = start_pos_[k];
@@ -447,7 +429,7 @@ void RingBand::build_lower() {
     if (i + 2 <= n && stair_[i + 1].optional) nexts.push_back(i + 2);
     bool tent_done = false;
     for (std::size_t j : nexts) {
-      mv.push_back({node(j), LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
+      mv.push_back(side_move(node(j)));
       if (stair_[j].optional || j >= n) continue;
       std::vector<std::size_t> thirds{j + 1};
       if (j + 2 <= n && stair_[j + 1].optional) thirds.push_back(j + 2);
@@ -479,26 +461,25 @@ void RingBand::build_lower() {
               lower_[k + 2] = LowerNode{p1, P[i] + (P[j] - P[i]) * 0.75, stair_[i].g, -1};
               lower_[k + 3] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25, stair_[i].g, -1};
               has_node[k + 2] = has_node[k + 3] = 1;
-              LowerMove t{k + 2, LowerKind::tent, s, {a, p1, c}, {c, p1, p2}, {c, p2, d}, 3, static_cast<std::int32_t>(j)};
-              mv.push_back(t);
-              lower_moves_[k + 2].push_back({k + 3, LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
-              lower_moves_[k + 3].push_back({node(l), LowerKind::side, kStartScore, {}, {}, {}, 0, -1});
+              mv.push_back({k + 2, s, {{{a, p1, c}, {c, p1, p2}, {c, p2, d}}}, 3, static_cast<std::int32_t>(j)});
+              lower_moves_[k + 2].push_back(side_move(k + 3));
+              lower_moves_[k + 3].push_back(side_move(node(l)));
             }
           }
         }
         if (turn >= 0) continue;  // not a notch facing the band
         const float s = triangle_score(a, d, c);
         if (s < 0) continue;
-        mv.push_back({node(l), LowerKind::ear, s, {a, d, c}, {}, {}, 1, static_cast<std::int32_t>(j)});
+        mv.push_back({node(l), s, {{{a, d, c}}}, 1, static_cast<std::int32_t>(j)});
         if (j == i + 1 && l == i + 2) {
           const Point mpt = midpoint(a, d);
           const float s1 = std::min(triangle_score(a, mpt, c), triangle_score(mpt, d, c));
           if (s1 < 0 || !(mpt.x == (a.x + d.x) / 2)) continue;
           lower_[k + 1] = LowerNode{mpt, (P[i] + P[l]) / 2, stair_[i].g, -1};
           has_node[k + 1] = 1;
-          mv.push_back({k + 1, LowerKind::split_ear_in, s1, {a, mpt, c}, {mpt, d, c}, {}, 2,
+          mv.push_back({k + 1, s1, {{{a, mpt, c}, {mpt, d, c}}}, 2,
                         static_cast<std::int32_t>(j)});
-          lower_moves_[k + 1].push_back({node(l), LowerKind::split_ear_out, kStartScore, {}, {}, {}, 0, -1});
+          lower_moves_[k + 1].push_back(side_move(node(l)));
         }
       }
     }
@@ -591,9 +572,7 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
     out->push_back({a, U, c});
-    if (mv.fixed >= 1) out->push_back(mv.t0);
-    if (mv.fixed >= 2) out->push_back(mv.t1);
-    if (mv.fixed >= 3) out->push_back(mv.t2);
+    out->insert(out->end(), mv.fixed.begin(), mv.fixed.begin() + mv.fixed_count);
   }
   return s;
 }
@@ -602,8 +581,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
   value_.assign(static_cast<std::size_t>(base_.back()), kUnreached);
   if (keep_back) back_.assign(static_cast<std::size_t>(base_.back()), Back{});
   auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
-    if (x < lo_[k] || x > hi_[k]) return -1;
-    return base_[k] + (x - lo_[k]);
+    return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
   };
   const std::int64_t s0 = at(0, x0);
   if (s0 < 0) return kUnreached;
@@ -654,7 +632,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
 }
 
 BandResult RingBand::reconstruct(std::int64_t x0) {
-  auto at = [&](std::size_t k, std::int64_t x) { return base_[k] + (x - lo_[k]); };
+  auto at = [&](std::size_t k, std::int64_t x) { return state(k, x); };
   BandResult r;
   std::vector<std::int64_t> used_x;           // upper points on the band boundary, reversed
   std::vector<std::uint32_t> used_nodes;      // lower nodes, reversed
@@ -761,7 +739,7 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
     }
 }
 
-BandResult RingBand::run(RingBandReport* report) {
+BandResult RingBand::run() {
   walk_ring();
   build_upper();
   build_lower();
@@ -775,28 +753,22 @@ BandResult RingBand::run(RingBandReport* report) {
   if (starts.size() > static_cast<std::size_t>(opt_.starts)) starts.resize(static_cast<std::size_t>(opt_.starts));
   float best = kUnreached;
   std::int64_t best_x = -1;
-  int tried = 0;
   for (std::int64_t x0 : starts) {
-    ++tried;
     const float s = solve(x0, false);
     if (s > best) {
       best = s;
       best_x = x0;
     }
   }
-  if (report) {
-    report->min_angle = best;
-    report->starts_tried = tried;
-  }
   if (best < 0) {
-    // Name the place where the program got stuck: the last staircase node
-    // any start reached.
+    // Name the place where the program got stuck: the last node the
+    // nearest start reached, and the staircase vertex after it.
     solve(starts.empty() ? lo_[0] : starts[0], false);
     std::size_t far = 0;
     for (std::size_t k = 0; k < lower_.size(); ++k)
       for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x)
-        if (value_[static_cast<std::size_t>(base_[k] + (x - lo_[k]))] >= 0) far = k;
-    const Point p = lower_[std::min(far + 2, lower_.size() - 1)].p;
+        if (value_[static_cast<std::size_t>(state(k, x))] >= 0) far = k;
+    const Point p = lower_[std::min((far / 4 + 1) * 4, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
                            " past the staircase point " + where(lower_[far].p) + " (next " + where(p) + ")",
                        lower_[far].p);
@@ -808,9 +780,9 @@ BandResult RingBand::run(RingBandReport* report) {
 }  // namespace
 
 BandResult ring_band(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
-                     const RingBandOptions& options, RingBandReport* report) {
+                     const RingBandOptions& options) {
   RingBand band(tree, ring, stairs, options);
-  return band.run(report);
+  return band.run();
 }
 
 }  // namespace nicemesh::regions

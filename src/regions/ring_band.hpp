@@ -52,15 +52,10 @@ struct RingBandOptions {
   int starts = 12;
 };
 
-struct RingBandReport {
-  double min_angle = -1;  // smallest angle the program reached (degrees)
-  int starts_tried = 0;
-};
-
 // Triangulates the band of ring `ring` between the ring and its staircase.
 // Throws MeshingError with the location if no non-obtuse triangulation is
 // found or the verification fails.
 BandResult ring_band(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
-                     const RingBandOptions& options = {}, RingBandReport* report = nullptr);
+                     const RingBandOptions& options = {});
 
 }  // namespace nicemesh::regions
