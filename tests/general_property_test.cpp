@@ -276,6 +276,15 @@ TEST(GeneralGenerators, AreDeterministicAndTransformTheSameDomain) {
   EXPECT_EQ(gen::generate_general(Family::comb, 5).transform, gen::Transform::scale_1e_minus6);
 }
 
+// How far the ring turns at vertex k (radians, 0 for a straight vertex).
+double turn_at(const std::vector<nicemesh::Point>& ring, std::size_t k) {
+  const nicemesh::Point& p = ring[(k + ring.size() - 1) % ring.size()];
+  const nicemesh::Point& v = ring[k];
+  const nicemesh::Point& q = ring[(k + 1) % ring.size()];
+  return std::abs(std::atan2((v.x - p.x) * (q.y - v.y) - (v.y - p.y) * (q.x - v.x),
+                             (v.x - p.x) * (q.x - v.x) + (v.y - p.y) * (q.y - v.y)));
+}
+
 // Each family has the feature it is named for, in a good share of seeds.
 TEST(GeneralGenerators, FamiliesHaveTheirFeatures) {
   constexpr std::uint64_t kSeeds = 50;
@@ -300,11 +309,7 @@ TEST(GeneralGenerators, FamiliesHaveTheirFeatures) {
     // away from 180.
     for (const auto& ring : g.rings)
       for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto& p = ring[(k + ring.size() - 1) % ring.size()];
-        const auto& v = ring[k];
-        const auto& q = ring[(k + 1) % ring.size()];
-        const double turn = std::abs(std::atan2((v.x - p.x) * (q.y - v.y) - (v.y - p.y) * (q.x - v.x),
-                                                (v.x - p.x) * (q.x - v.x) + (v.y - p.y) * (q.y - v.y)));
+        const double turn = turn_at(ring, k);
         EXPECT_GT(turn, 4.9 * 3.14159265358979 / 180) << g.name;
       }
   });
@@ -322,30 +327,14 @@ TEST(GeneralGenerators, FamiliesHaveTheirFeatures) {
 
   // Slits: an edge shorter than 1e-2 of the extent; near-collinear runs: a
   // corner turning by less than 1e-4 radians (but more than 0).
-  auto shortest_relative_edge = [](const GeneratedDomain& g) {
-    double lo = 1e300, hi = -1e300, shortest = 1e300;
-    for (const auto& ring : g.rings)
-      for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto& a = ring[k];
-        const auto& b = ring[(k + 1) % ring.size()];
-        lo = std::min({lo, a.x, a.y});
-        hi = std::max({hi, a.x, a.y});
-        shortest = std::min(shortest, std::hypot(a.x - b.x, a.y - b.y));
-      }
-    return shortest / (hi - lo);
-  };
   int thin = 0;
-  each(Family::slit, [&](const GeneratedDomain& g) { thin += shortest_relative_edge(g) < 1e-2; });
+  each(Family::slit, [&](const GeneratedDomain& g) { thin += nicemesh::testgen::shortest_relative_edge(g.rings) < 1e-2; });
   EXPECT_GT(thin, 40);
   int nearly_straight = 0;
   each(Family::near_collinear, [&](const GeneratedDomain& g) {
     const auto& ring = g.rings.front();
     for (std::size_t k = 0; k < ring.size(); ++k) {
-      const auto& p = ring[(k + ring.size() - 1) % ring.size()];
-      const auto& v = ring[k];
-      const auto& q = ring[(k + 1) % ring.size()];
-      const double turn = std::abs(std::atan2((v.x - p.x) * (q.y - v.y) - (v.y - p.y) * (q.x - v.x),
-                                              (v.x - p.x) * (q.x - v.x) + (v.y - p.y) * (q.y - v.y)));
+      const double turn = turn_at(ring, k);
       if (turn < 1e-4) {
         ++nearly_straight;
         break;

@@ -249,16 +249,7 @@ TEST(RectilinearGenerator, SlitsAreThinRelativeToTheSize) {
   bool found = false;
   for (std::uint64_t seed = 0; seed < 20 && !found; ++seed) {
     const GeneratedDomain g = nicemesh::testgen::generate(Family::slit, seed);
-    double lo = 1e300, hi = -1e300, shortest = 1e300;
-    for (const auto& ring : g.rings)
-      for (std::size_t k = 0; k < ring.size(); ++k) {
-        const auto& a = ring[k];
-        const auto& b = ring[(k + 1) % ring.size()];
-        lo = std::min({lo, a.x, a.y});
-        hi = std::max({hi, a.x, a.y});
-        shortest = std::min(shortest, std::abs(a.x - b.x) + std::abs(a.y - b.y));
-      }
-    found = shortest < 2e-3 * (hi - lo);
+    found = nicemesh::testgen::shortest_relative_edge(g.rings) < 2e-3;
   }
   EXPECT_TRUE(found);
 }

@@ -29,57 +29,12 @@
 #include <vector>
 
 #include "io/formats.hpp"
+#include "support/index_csv.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// RFC 4180 CSV: quoted fields may hold commas, quotes ("") and newlines.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> row;
-  std::string field;
-  bool quoted = false, any = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-      continue;
-    }
-    if (c == '"') {
-      quoted = true;
-      any = true;
-    } else if (c == ',') {
-      row.push_back(field);
-      field.clear();
-      any = true;
-    } else if (c == '\n' || c == '\r') {
-      if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      if (any || !field.empty()) {
-        row.push_back(field);
-        rows.push_back(row);
-      }
-      row.clear();
-      field.clear();
-      any = false;
-    } else {
-      field += c;
-      any = true;
-    }
-  }
-  if (any || !field.empty()) {
-    row.push_back(field);
-    rows.push_back(row);
-  }
-  return rows;
-}
+namespace testdata = nicemesh::testdata;
 
 std::size_t to_count(const std::string& s) { return s.empty() ? 0 : std::strtoull(s.c_str(), nullptr, 10); }
 
@@ -103,27 +58,18 @@ std::string truncated(const std::string& s, std::size_t n) {
 }
 
 TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
-  const fs::path data = fs::path(std::string(NICEMESH_SOURCE_DIR) + "/../shared/data");
+  const fs::path data = fs::path(testdata::data_dir());
   const fs::path index_file = data / "INDEX.csv";
   if (!fs::exists(index_file)) GTEST_SKIP() << "no shared data at " << data.string();
-  std::ifstream in(index_file, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const auto rows = parse_csv(buffer.str());
-  ASSERT_GT(rows.size(), 1u);
-  std::map<std::string, std::size_t> column;
-  for (std::size_t k = 0; k < rows[0].size(); ++k) column[rows[0][k]] = k;
+  const std::vector<testdata::IndexRow> rows = testdata::read_index_rows();
+  ASSERT_GT(rows.size(), 0u);
   for (const char* name :
        {"collection", "file", "format", "vertices", "dangling_vertices", "segments", "category", "issues"})
-    ASSERT_TRUE(column.count(name)) << "INDEX.csv has no column " << name;
-  auto get = [&](const std::vector<std::string>& row, const char* name) {
-    const std::size_t k = column.at(name);
-    return k < row.size() ? row[k] : std::string();
-  };
+    ASSERT_TRUE(rows[0].count(name)) << "INDEX.csv has no column " << name;
+  auto get = [](const testdata::IndexRow& row, const char* name) { return row.at(name); };
 
   std::vector<Entry> entries;
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    const auto& row = rows[r];
+  for (const auto& row : rows) {
     Entry e;
     e.collection = get(row, "collection");
     e.file = get(row, "file");

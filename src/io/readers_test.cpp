@@ -15,57 +15,22 @@
 
 #include "domain/valid_domain.hpp"
 #include "io/formats.hpp"
+#include "support/index_csv.hpp"
 
 namespace nicemesh::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string data_dir() { return std::string(NICEMESH_SOURCE_DIR) + "/../shared/data"; }
-
-// One row of INDEX.csv as column -> value.
-using Row = std::map<std::string, std::string>;
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(field);
-      field.clear();
-    } else if (c != '\r') {
-      field += c;
-    }
-  }
-  fields.push_back(field);
-  return fields;
-}
+using testdata::data_dir;
+using Row = testdata::IndexRow;
 
 // key: "collection/file"
 std::map<std::string, Row> read_index() {
   std::map<std::string, Row> rows;
-  std::ifstream in(data_dir() + "/INDEX.csv");
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  const std::vector<std::string> header = split_csv_line(line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> fields = split_csv_line(line);
-    Row row;
-    for (std::size_t k = 0; k < header.size() && k < fields.size(); ++k) row[header[k]] = fields[k];
-    rows[row["collection"] + "/" + row["file"]] = row;
+  for (Row& row : testdata::read_index_rows()) {
+    const std::string key = row["collection"] + "/" + row["file"];
+    rows[key] = std::move(row);
   }
   return rows;
 }

@@ -35,30 +35,15 @@
 #include <vector>
 
 #include "domain/valid_domain.hpp"
+#include "gen/gen_common.hpp"
 
 namespace nicemesh::testgen::general {
 
-// ---------------------------------------------------------------------------
-// Random numbers with a fixed mapping from 64-bit integers.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-
-  // Uniform in [0, n) for n > 0 (modulo bias < n / 2^64, irrelevant here;
-  // what matters is that the mapping is the same everywhere).
-  std::uint64_t below(std::uint64_t n) { return engine_() % n; }
-  // Uniform integer in [lo, hi].
-  int range(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo) + 1)); }
-  // Uniform in [0, 1) with 53 random bits.
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  bool chance(int num, int den) {
-    return below(static_cast<std::uint64_t>(den)) < static_cast<std::uint64_t>(num);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using testgen::apply_transform;
+using testgen::rings_json;
+using testgen::Rng;
+using testgen::Transform;
+using testgen::transform_name;
 
 // ---------------------------------------------------------------------------
 // Families and transforms.
@@ -91,41 +76,17 @@ inline const char* family_name(Family f) {
   return "?";
 }
 
-enum class Transform { none, offset_1e6, scale_1e_minus6 };
-
+// The transforms this generator cycles through (the first three of
+// testgen::Transform; scale_1e3 is the rectilinear suite's).
 inline const std::vector<Transform>& all_transforms() {
   static const std::vector<Transform> transforms = {Transform::none, Transform::offset_1e6,
                                                     Transform::scale_1e_minus6};
   return transforms;
 }
 
-inline const char* transform_name(Transform t) {
-  switch (t) {
-    case Transform::none:
-      return "none";
-    case Transform::offset_1e6:
-      return "offset_1e6";
-    case Transform::scale_1e_minus6:
-      return "scale_1e-6";
-  }
-  return "?";
-}
-
 // The transform a seed gets by default: consecutive seeds cycle through all
 // three, so any run of seeds covers them evenly.
 inline Transform transform_for_seed(std::uint64_t seed) { return static_cast<Transform>(seed % 3); }
-
-inline double apply_transform(Transform t, double v) {
-  switch (t) {
-    case Transform::none:
-      return v;
-    case Transform::offset_1e6:
-      return v + 1e6;
-    case Transform::scale_1e_minus6:
-      return v * 1e-6;
-  }
-  return v;
-}
 
 struct GeneratedDomain {
   Family family = Family::star_holes;
@@ -650,18 +611,6 @@ inline GeneratedDomain generate_general(Family family, std::uint64_t seed, Trans
 
 inline GeneratedDomain generate_general(Family family, std::uint64_t seed) {
   return generate_general(family, seed, transform_for_seed(seed));
-}
-
-// The domain as an earcut-style JSON ring list (coordinates round-trip:
-// nlohmann/json writes doubles with 17 significant digits).
-inline std::string rings_json(const GeneratedDomain& g) {
-  nlohmann::json rings = nlohmann::json::array();
-  for (const auto& ring : g.rings) {
-    nlohmann::json r = nlohmann::json::array();
-    for (const auto& p : ring) r.push_back(nlohmann::json::array({p.x, p.y}));
-    rings.push_back(std::move(r));
-  }
-  return rings.dump();
 }
 
 // Empty if the generated domain is what the generator promises: valid by

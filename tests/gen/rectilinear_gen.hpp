@@ -32,31 +32,9 @@
 #include <vector>
 
 #include "domain/valid_domain.hpp"
+#include "gen/gen_common.hpp"
 
 namespace nicemesh::testgen {
-
-// ---------------------------------------------------------------------------
-// Random numbers with a fixed mapping from 64-bit integers.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-
-  std::uint64_t bits() { return engine_(); }
-  // Uniform in [0, n) for n > 0. The modulo bias (< n / 2^64) is irrelevant
-  // here; what matters is that the mapping is the same everywhere.
-  std::uint64_t below(std::uint64_t n) { return engine_() % n; }
-  // Uniform integer in [lo, hi].
-  int range(int lo, int hi) { return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo) + 1)); }
-  // Uniform in [0, 1) with 53 random bits.
-  double unit() { return static_cast<double>(engine_() >> 11) * 0x1p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  bool chance(int num, int den) {
-    return below(static_cast<std::uint64_t>(den)) < static_cast<std::uint64_t>(num);
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 // ---------------------------------------------------------------------------
 // Families and transforms.
@@ -86,41 +64,9 @@ inline const char* family_name(Family f) {
   return "?";
 }
 
-// Coordinate transforms applied last (the same function to every
-// coordinate, so axis-parallel edges stay exactly axis-parallel).
-enum class Transform { none, offset_1e6, scale_1e_minus6, scale_1e3 };
-
-inline const char* transform_name(Transform t) {
-  switch (t) {
-    case Transform::none:
-      return "none";
-    case Transform::offset_1e6:
-      return "offset+1e6";
-    case Transform::scale_1e_minus6:
-      return "scale*1e-6";
-    case Transform::scale_1e3:
-      return "scale*1e3";
-  }
-  return "?";
-}
-
 // The transform a seed gets: seeds cycle through all four, so any run of
 // consecutive seeds covers them evenly.
 inline Transform transform_for_seed(std::uint64_t seed) { return static_cast<Transform>(seed % 4); }
-
-inline double apply_transform(Transform t, double v) {
-  switch (t) {
-    case Transform::none:
-      return v;
-    case Transform::offset_1e6:
-      return v + 1e6;
-    case Transform::scale_1e_minus6:
-      return v * 1e-6;
-    case Transform::scale_1e3:
-      return v * 1e3;
-  }
-  return v;
-}
 
 struct GeneratedDomain {
   Family family = Family::random_orthogonal;
@@ -734,18 +680,6 @@ inline GeneratedDomain generate(Family family, std::uint64_t seed, const GenOpti
   }
   throw std::logic_error(std::string("generator: no ") + family_name(family) + " domain with at most " +
                          std::to_string(options.max_vertices) + " vertices for seed " + std::to_string(seed));
-}
-
-// The domain as an earcut-style JSON ring list (coordinates round-trip:
-// nlohmann/json writes doubles with 17 significant digits).
-inline std::string rings_json(const GeneratedDomain& g) {
-  nlohmann::json rings = nlohmann::json::array();
-  for (const auto& ring : g.rings) {
-    nlohmann::json r = nlohmann::json::array();
-    for (const auto& p : ring) r.push_back(nlohmann::json::array({p.x, p.y}));
-    rings.push_back(std::move(r));
-  }
-  return rings.dump();
 }
 
 // Empty if the generated domain is what the generator promises (valid by
