@@ -103,6 +103,9 @@ class RingBand {
   void walk_ring();
   Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const;
   void build_upper();
+  std::vector<std::vector<std::pair<double, double>>> edge_candidates();
+  void add_ring_points(std::size_t k, double theta);
+  void add_edge_points(std::size_t k, std::vector<std::pair<double, double>>& c);
   void build_lower();
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
@@ -213,16 +216,12 @@ std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
   return out;
 }
 
-void RingBand::build_upper() {
-  // A hash grid over the staircase, for the searches around vertices.
-  grid_ = 0;
-  for (const StairVertex& sv : stairs_.vertices) grid_ = std::max(grid_, sv.g);
-  if (grid_ <= 0) grid_ = 1;
-  for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
-    stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
-  const std::size_t K = ring_edges_.size();
+// Wanted parameters on every ring edge (ring order), with the cell size
+// there: the feet and the horizontal and vertical projections of the
+// staircase vertices within reach. Also fills stair_pos_.
+std::vector<std::vector<std::pair<double, double>>> RingBand::edge_candidates() {
   // Candidate parameters per edge: (t, cell size).
-  std::vector<std::vector<std::pair<double, double>>> cand(K);
+  std::vector<std::vector<std::pair<double, double>>> cand(ring_edges_.size());
   stair_pos_.resize(stairs_.vertices.size());
   std::vector<std::uint32_t> nearby;
   for (std::size_t i = 0; i < stairs_.vertices.size(); ++i) {
@@ -249,117 +248,139 @@ void RingBand::build_upper() {
       }
     }
   }
+  return cand;
+}
+
+// Ring points around vertex v = start of ring edge k, interior angle theta:
+// directions splitting the angle evenly (a few divisions) and towards the
+// nearby staircase vertices, clockwise from the incoming edge; radii the
+// distances of those vertices (a fan triangle (v, r, L) is non-obtuse only
+// if |vr| and |vL| are within a factor cos(angle at v) of each other) and a
+// few fractions of the nearest one.
+void RingBand::add_ring_points(std::size_t k, double theta) {
   const auto& qt = tree_.quadtree();
+  const std::uint32_t e = ring_edges_[k];
+  const std::uint32_t v = b_.edges[e].a;
+  const Point& a = b_.vertices[v];
+  const double len = start_pos_[k + 1] - start_pos_[k];
+  const double gv = qt.size(qt.cells()[tree_.leaf_containing(a)].key);
+  const Point& u = b_.vertices[b_.edges[b_.prev_edge[v]].a];
+  const double lin = dist(a, u), lout = len;
+  const double din = std::atan2(u.y - a.y, u.x - a.x);
+  std::vector<double> phis, radii;
+  const int k0 = std::max(2, static_cast<int>(std::ceil(theta / 90.0)));
+  for (int div : {k0, k0 + 1, std::max(k0 + 2, static_cast<int>(std::ceil(theta / 60.0)))})
+    for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
+  double to_stair = std::numeric_limits<double>::infinity();
+  const std::vector<StairVertex> around = near_stairs(a, 3.0 * gv);
+  for (const StairVertex& sv : around) to_stair = std::min(to_stair, dist(sv.p, a));
+  for (const StairVertex& sv : around) {
+    // Ring points stay in the band: no farther out than the nearest
+    // staircase vertices.
+    const double d = dist(sv.p, a);
+    if (d > 1.3 * to_stair) continue;
+    radii.push_back(std::min(d, to_stair));
+    double phi = (din - std::atan2(sv.p.y - a.y, sv.p.x - a.x)) * 180.0 / kPi;
+    while (phi < 0) phi += 360.0;
+    while (phi >= 360.0) phi -= 360.0;
+    for (double off : {-12.0, 0.0, 12.0})
+      if (phi + off > 5.0 && phi + off < theta - 5.0) phis.push_back(phi + off);
+  }
+  if (!std::isfinite(to_stair)) to_stair = gv;
+  radii.push_back(0.5 * to_stair);
+  radii.push_back(0.75 * to_stair);
+  const double cap = 0.6 * std::min(lin, lout);
+  for (double& r : radii) r = std::min(r, cap);
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end(), [](double x, double y) { return y < 1.03 * x; }),
+              radii.end());
+  std::sort(phis.begin(), phis.end());
+  phis.erase(std::unique(phis.begin(), phis.end(), [](double x, double y) { return y - x < 0.5; }), phis.end());
+  for (double phi : phis) {
+    const double ang = din - phi * kPi / 180.0;
+    for (double r : radii) {
+      UpperPoint rp;
+      rp.p = {a.x + r * std::cos(ang), a.y + r * std::sin(ang)};
+      rp.pos = start_pos_[k];
+      rp.edge = e;
+      rp.fan = static_cast<std::int32_t>(v);
+      rp.optional = true;
+      upper_.push_back(rp);
+    }
+  }
+}
+
+// Optional points on ring edge k: the wanted parameters c, plus points
+// splitting gaps longer than 0.3 cell sides, minus near-duplicates; exact
+// on the segment where the input allows it.
+void RingBand::add_edge_points(std::size_t k, std::vector<std::pair<double, double>>& c) {
+  const std::uint32_t e = ring_edges_[k];
+  const Point& a = b_.vertices[b_.edges[e].a];
+  const Point& q = b_.vertices[b_.edges[e].b];
+  const double len = start_pos_[k + 1] - start_pos_[k];
+  std::sort(c.begin(), c.end());
+  std::vector<std::pair<double, double>> with_mids;
+  double prev_t = 0, prev_g = c.empty() ? len : c.front().second;
+  for (std::size_t i = 0; i <= c.size(); ++i) {
+    const double t = i < c.size() ? c[i].first : 1.0;
+    const double g = i < c.size() ? c[i].second : prev_g;
+    const double gap = (t - prev_t) * len;
+    const double gl = std::min(g, prev_g);
+    if (gap > 0.3 * gl) {
+      const int pieces = std::max(2, static_cast<int>(std::ceil(gap / gl)));
+      for (int j = 1; j < pieces && j < 16; ++j) with_mids.push_back({prev_t + (t - prev_t) * j / pieces, gl});
+    }
+    if (i < c.size()) with_mids.push_back(c[i]);
+    prev_t = t;
+    prev_g = g;
+  }
+  std::sort(with_mids.begin(), with_mids.end());
+  double last = 0;
+  const bool axis = a.x == q.x || a.y == q.y;
+  for (const auto& [t, g] : with_mids) {
+    const double min_gap = 0.02 * g / len;
+    if (t - last < min_gap || 1 - t < min_gap) continue;
+    UpperPoint ep;
+    if (axis) {
+      ep.p = a.y == q.y ? Point{a.x + t * (q.x - a.x), a.y} : Point{a.x, a.y + t * (q.y - a.y)};
+    } else {
+      ep.p = geometry::point_on_segment(a, q, t, std::min(1e-3, 0.01 * g / len)).p;
+    }
+    if (ep.p == a || ep.p == q) continue;
+    ep.pos = start_pos_[k] + t * len;
+    ep.edge = e;
+    ep.optional = true;
+    upper_.push_back(ep);
+    last = t;
+  }
+}
+
+void RingBand::build_upper() {
+  // A hash grid over the staircase, for the searches around vertices.
+  grid_ = 0;
+  for (const StairVertex& sv : stairs_.vertices) grid_ = std::max(grid_, sv.g);
+  if (grid_ <= 0) grid_ = 1;
+  for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
+    stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
+  std::vector<std::vector<std::pair<double, double>>> cand = edge_candidates();
   upper_.clear();
-  for (std::size_t k = 0; k < K; ++k) {
+  for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
     const std::uint32_t e = ring_edges_[k];
     const std::uint32_t v = b_.edges[e].a;
-    const Point& a = b_.vertices[v];
-    const Point& q = b_.vertices[b_.edges[e].b];
-    const double len = start_pos_[k + 1] - start_pos_[k];
     const double theta = b_.interior_angle_deg(v);
     UpperPoint vp;
-    vp.p = a;
+    vp.p = b_.vertices[v];
     vp.pos = start_pos_[k];
     vp.edge = e;
     vp.vertex = static_cast<std::int32_t>(v);
     vp.cuttable = theta < 90.0;
     upper_.push_back(vp);
     if (theta > opt_.fan_above) {
-      // Ring points around v: directions splitting the angle evenly (a few
-      // divisions) and towards the nearby staircase vertices, at radii
-      // below the vertex cell size. Clockwise from the incoming edge.
-      const double gv = qt.size(qt.cells()[tree_.leaf_containing(a)].key);
-      const Point& u = b_.vertices[b_.edges[b_.prev_edge[v]].a];
-      const double lin = dist(a, u), lout = len;
-      const double din = std::atan2(u.y - a.y, u.x - a.x);
-      // Directions: splitting the angle evenly (a few divisions) and
-      // towards the nearby staircase vertices. Radii: the distances of those
-      // vertices (a fan triangle (v, r, L) is non-obtuse only if |vr| and
-      // |vL| are within a factor cos(angle at v) of each other) and a few
-      // fractions of the nearest one.
-      std::vector<double> phis, radii;
-      const int k0 = std::max(2, static_cast<int>(std::ceil(theta / 90.0)));
-      for (int div : {k0, k0 + 1, std::max(k0 + 2, static_cast<int>(std::ceil(theta / 60.0)))})
-        for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
-      double to_stair = std::numeric_limits<double>::infinity();
-      const std::vector<StairVertex> around = near_stairs(a, 3.0 * gv);
-      for (const StairVertex& sv : around) to_stair = std::min(to_stair, dist(sv.p, a));
-      for (const StairVertex& sv : around) {
-        // Ring points stay in the band: no farther out than the nearest
-        // staircase vertices.
-        const double d = dist(sv.p, a);
-        if (d > 1.3 * to_stair) continue;
-        radii.push_back(std::min(d, to_stair));
-        double phi = (din - std::atan2(sv.p.y - a.y, sv.p.x - a.x)) * 180.0 / kPi;
-        while (phi < 0) phi += 360.0;
-        while (phi >= 360.0) phi -= 360.0;
-        for (double off : {-12.0, 0.0, 12.0})
-          if (phi + off > 5.0 && phi + off < theta - 5.0) phis.push_back(phi + off);
-      }
-      if (!std::isfinite(to_stair)) to_stair = gv;
-      radii.push_back(0.5 * to_stair);
-      radii.push_back(0.75 * to_stair);
-      const double cap = 0.6 * std::min(lin, lout);
-      for (double& r : radii) r = std::min(r, cap);
-      std::sort(radii.begin(), radii.end());
-      radii.erase(std::unique(radii.begin(), radii.end(), [](double x, double y) { return y < 1.03 * x; }),
-                  radii.end());
-      std::sort(phis.begin(), phis.end());
-      phis.erase(std::unique(phis.begin(), phis.end(), [](double x, double y) { return y - x < 0.5; }), phis.end());
-      for (double phi : phis) {
-        const double ang = din - phi * kPi / 180.0;
-        for (double r : radii) {
-          UpperPoint rp;
-          rp.p = {a.x + r * std::cos(ang), a.y + r * std::sin(ang)};
-          rp.pos = start_pos_[k];
-          rp.edge = e;
-          rp.fan = static_cast<std::int32_t>(v);
-          rp.optional = true;
-          upper_.push_back(rp);
-        }
-      }
-      UpperPoint again = vp;
-      again.cuttable = false;
-      upper_.push_back(again);
+      add_ring_points(k, theta);
+      vp.cuttable = false;
+      upper_.push_back(vp);  // the second visit of v
     }
-    // Points on the edge.
-    auto& c = cand[k];
-    std::sort(c.begin(), c.end());
-    std::vector<std::pair<double, double>> with_mids;
-    double prev_t = 0, prev_g = c.empty() ? len : c.front().second;
-    for (std::size_t i = 0; i <= c.size(); ++i) {
-      const double t = i < c.size() ? c[i].first : 1.0;
-      const double g = i < c.size() ? c[i].second : prev_g;
-      const double gap = (t - prev_t) * len;
-      const double gl = std::min(g, prev_g);
-      if (gap > 0.3 * gl) {
-        const int pieces = std::max(2, static_cast<int>(std::ceil(gap / gl)));
-        for (int j = 1; j < pieces && j < 16; ++j) with_mids.push_back({prev_t + (t - prev_t) * j / pieces, gl});
-      }
-      if (i < c.size()) with_mids.push_back(c[i]);
-      prev_t = t;
-      prev_g = g;
-    }
-    std::sort(with_mids.begin(), with_mids.end());
-    double last = 0;
-    const bool axis = a.x == q.x || a.y == q.y;
-    for (const auto& [t, g] : with_mids) {
-      const double min_gap = 0.02 * g / len;
-      if (t - last < min_gap || 1 - t < min_gap) continue;
-      UpperPoint ep;
-      if (axis) {
-        ep.p = a.y == q.y ? Point{a.x + t * (q.x - a.x), a.y} : Point{a.x, a.y + t * (q.y - a.y)};
-      } else {
-        ep.p = geometry::point_on_segment(a, q, t, std::min(1e-3, 0.01 * g / len)).p;
-      }
-      if (ep.p == a || ep.p == q) continue;
-      ep.pos = start_pos_[k] + t * len;
-      ep.edge = e;
-      ep.optional = true;
-      upper_.push_back(ep);
-      last = t;
-    }
+    add_edge_points(k, cand[k]);
   }
   m_ = static_cast<std::int64_t>(upper_.size());
   // next_mandatory_[i] = smallest j > i (extended, < i + m + 1) with a mandatory point.
