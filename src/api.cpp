@@ -7,6 +7,7 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/assemble.hpp"
@@ -19,8 +20,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <unordered_map>
+#include <vector>
 
 namespace nicemesh {
 namespace {
@@ -44,24 +45,19 @@ class StageClock {
   std::chrono::steady_clock::time_point t0_;
 };
 
-std::string fmt_point(const Point& p) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
+using geometry::format_point;
 
-// Is every edge of the ring axis-parallel? Those rings take the rectilinear
+// Per ring: is every edge axis-parallel? Those rings take the rectilinear
 // construction (rect_band.hpp), all others the general band program
 // (ring_band.hpp).
-bool ring_is_rectilinear(const detail::Boundary& b, std::uint32_t ring) {
+std::vector<bool> rectilinear_rings(const detail::Boundary& b) {
+  std::vector<bool> rect(b.num_rings, true);
   for (const auto& e : b.edges) {
-    if (e.ring != ring) continue;
     const Point& p = b.vertices[e.a];
     const Point& q = b.vertices[e.b];
-    if (p.x != q.x && p.y != q.y) return false;
+    if (p.x != q.x && p.y != q.y) rect[e.ring] = false;
   }
-  return true;
+  return rect;
 }
 
 // Largest cell side for the size options: interior triangles have edges up
@@ -83,7 +79,7 @@ void check_size(const Mesh& m, const Options& o) {
     const double e = std::max({std::hypot(b.x - a.x, b.y - a.y), std::hypot(c.x - b.x, c.y - b.y),
                                std::hypot(a.x - c.x, a.y - c.y)});
     if ((o.max_area > 0 && area > o.max_area) || (o.max_size > 0 && e > o.max_size))
-      throw MeshingError("internal: triangle " + std::to_string(t) + " at " + fmt_point(a) +
+      throw MeshingError("internal: triangle " + std::to_string(t) + " at " + format_point(a) +
                              " exceeds the size bound",
                          a);
   }
@@ -113,9 +109,10 @@ Result mesh(const Domain& domain, const Options& options) {
 
   std::vector<regions::BandResult> bands;
   bands.reserve(cls.stairs.size());
+  const std::vector<bool> rectilinear = rectilinear_rings(boundary);
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(ring_is_rectilinear(boundary, r) ? regions::rectilinear_band(tree, r, cls.stairs[r])
-                                                     : regions::ring_band(tree, r, cls.stairs[r]));
+    bands.push_back(rectilinear[r] ? regions::rectilinear_band(tree, r, cls.stairs[r])
+                                   : regions::ring_band(tree, r, cls.stairs[r]));
   clock.lap("boundary bands");
 
   result.mesh = detail::assemble_mesh(vd, tree, cls, bands);
@@ -140,7 +137,7 @@ Result mesh(const Domain& domain, const Options& options) {
         if (it != input_angle.end()) bound = std::min(bound, it->second - 1e-9);
         if (a < bound)
           throw MeshingError("could not keep every angle >= " + std::to_string(kMinAngleGuarantee) +
-                                 " degrees: an angle of " + std::to_string(a) + " at " + fmt_point(o),
+                                 " degrees: an angle of " + std::to_string(a) + " at " + format_point(o),
                              o);
       }
   }

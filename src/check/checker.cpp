@@ -81,6 +81,7 @@
 #include <vector>
 
 #include "domain/valid_domain.hpp"
+#include "geometry/format.hpp"
 #include "geometry/predicates.hpp"
 
 namespace nicemesh {
@@ -88,11 +89,7 @@ namespace {
 
 constexpr std::size_t kMaxProblems = 20;
 
-std::string format_point(const Point& p) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "(%.17g, %.17g)", p.x, p.y);
-  return buffer;
-}
+using geometry::format_point;
 
 // Collects findings; keeps the first kMaxProblems - 1 and then one line that
 // says how many more there were. finish() must be called before the report

@@ -9,17 +9,6 @@
 
 namespace nicemesh::io::detail {
 
-std::string format_number(double value) {
-  std::array<char, 64> buffer{};
-  auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (ec != std::errc()) return "?";
-  return std::string(buffer.data(), end);
-}
-
-std::string format_point(const Point& p) {
-  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
-}
-
 std::string read_file_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the file for reading");

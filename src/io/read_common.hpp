@@ -6,16 +6,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
+
+#include "geometry/format.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace nicemesh::io::detail {
 
-// Shortest text that reads back to the same double ("0.1", "1e+300").
-std::string format_number(double value);
-// "(x, y)" with format_number.
-std::string format_point(const Point& p);
+using geometry::format_number;
+using geometry::format_point;
 
 // Whole file as bytes; InputError if it cannot be opened.
 std::string read_file_text(const std::string& path);

@@ -1,5 +1,6 @@
 #include "regions/rect_band.hpp"
 
+#include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/triangle_quality.hpp"
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <unordered_map>
 
@@ -40,12 +40,7 @@ Point unit_axis(const Point& a, const Point& b) {
   return {b.x > a.x ? 1.0 : -1.0, 0};
 }
 
-std::string fmt(const Point& p) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
+using geometry::format_point;
 
 void push(VertexRegion& r, const Point& p, bool optional, RegionSide side) {
   r.region.boundary.push_back(RegionVertex{p, optional});
@@ -253,7 +248,7 @@ class RectilinearBand {
   };
 
   [[noreturn]] void fail(const std::string& what, const Point& where) const {
-    throw MeshingError("boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + fmt(where),
+    throw MeshingError("boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + format_point(where),
                        where);
   }
   const Point& P(std::size_t k) const { return stairs_.vertices[mandatory_[k % mandatory_.size()]].p; }

@@ -1,5 +1,6 @@
 #include "regions/ring_band.hpp"
 
+#include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
@@ -10,7 +11,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -26,12 +26,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr float kUnreached = -1.0f;
 constexpr float kStartScore = 1e9f;
 
-std::string where(const Point& p) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
+using geometry::format_point;
 
 double dist(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
@@ -431,7 +426,7 @@ void RingBand::build_lower() {
   }
   if (std::fabs(P[n] - P[0] - S_) > 1e-6 * S_)
     throw MeshingError("the staircase of ring " + std::to_string(ring_) +
-                           " does not go once around the ring (near " + where(stair_[0].p) + ")",
+                           " does not go once around the ring (near " + format_point(stair_[0].p) + ")",
                        stair_[0].p);
   // Nodes: 4i the staircase vertex i, 4i+1 the midpoint of a split ear at
   // i, 4i+2 and 4i+3 the two points of a tent at the corner after i.
@@ -723,13 +718,13 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
   count.reserve(r.triangles.size() * 4);
   for (const auto& t : r.triangles) {
     if (!geometry::nice_triangle(t[0], t[1], t[2]))
-      throw MeshingError("internal: ring band triangle at " + where(t[0]) + " is not counter-clockwise and non-obtuse",
+      throw MeshingError("internal: ring band triangle at " + format_point(t[0]) + " is not counter-clockwise and non-obtuse",
                          t[0]);
     for (int q = 0; q < 3; ++q) {
       int& c = count[{key_of(t[q]), key_of(t[(q + 1) % 3])}];
       if (++c > 1)
         throw MeshingError("ring band of ring " + std::to_string(ring_) + ": overlapping triangles at edge " +
-                               where(t[q]) + " -> " + where(t[(q + 1) % 3]),
+                               format_point(t[q]) + " -> " + format_point(t[(q + 1) % 3]),
                            t[q]);
     }
   }
@@ -744,7 +739,7 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
       std::memcpy(&p.x, &e.first.x, sizeof p.x);
       std::memcpy(&p.y, &e.first.y, sizeof p.y);
       throw MeshingError("ring band of ring " + std::to_string(ring_) +
-                             ": the triangles do not tile the band (an unmatched edge at " + where(p) + ")",
+                             ": the triangles do not tile the band (an unmatched edge at " + format_point(p) + ")",
                          p);
     }
     it->second = 0;
@@ -754,7 +749,7 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
       Point p;
       std::memcpy(&p.x, &e.first.x, sizeof p.x);
       std::memcpy(&p.y, &e.first.y, sizeof p.y);
-      throw MeshingError("ring band of ring " + std::to_string(ring_) + ": a boundary piece at " + where(p) +
+      throw MeshingError("ring band of ring " + std::to_string(ring_) + ": a boundary piece at " + format_point(p) +
                              " is not covered",
                          p);
     }
@@ -791,7 +786,7 @@ BandResult RingBand::run() {
         if (value_[static_cast<std::size_t>(state(k, x))] >= 0) far = k;
     const Point p = lower_[std::min((far / 4 + 1) * 4, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
-                           " past the staircase point " + where(lower_[far].p) + " (next " + where(p) + ")",
+                           " past the staircase point " + format_point(lower_[far].p) + " (next " + format_point(p) + ")",
                        lower_[far].p);
   }
   solve(best_x, true);
