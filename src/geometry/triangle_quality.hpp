@@ -15,11 +15,17 @@ inline bool nice_triangle(const Point& a, const Point& b, const Point& c) {
 }
 
 // Smallest angle (degrees) of (a, b, c) if it is counter-clockwise and has no
-// obtuse angle (both exact), else -1.
-inline double nice_min_angle(const Point& a, const Point& b, const Point& c) {
+// obtuse angle (both exact), else -1. `skip` (0, 1, 2 for a, b, c) names a
+// corner whose angle does not count, e.g. an input angle kept whole (G3
+// bounds it by the input angle itself).
+inline double nice_min_angle(const Point& a, const Point& b, const Point& c, int skip = -1) {
   if (!nice_triangle(a, b, c)) return -1;
   const double x = angle_deg(a, b, c), y = angle_deg(b, c, a);
-  return std::min({x, y, 180.0 - x - y});
+  const double angles[3] = {x, y, 180.0 - x - y};
+  double m = 180;
+  for (int i = 0; i < 3; ++i)
+    if (i != skip) m = std::min(m, angles[i]);
+  return m;
 }
 
 }  // namespace nicemesh::geometry

@@ -31,18 +31,10 @@ using geometry::format_point;
 double dist(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 
-// Smallest angle of a counter-clockwise non-obtuse triangle (exact tests),
-// -1 otherwise. `skip` names a corner whose angle does not count (the input
-// angle at a cut vertex: G3 bounds it by the input angle itself).
+// The program's score of a triangle: its smallest angle, -1 if it is not
+// counter-clockwise and non-obtuse (exact).
 float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1) {
-  if (!geometry::nice_triangle(a, b, c)) return kUnreached;
-  const double x = geometry::angle_deg(a, b, c), y = geometry::angle_deg(b, c, a);
-  const double z = 180.0 - x - y;
-  double m = std::numeric_limits<double>::infinity();
-  if (skip != 0) m = std::min(m, x);
-  if (skip != 1) m = std::min(m, y);
-  if (skip != 2) m = std::min(m, z);
-  return static_cast<float>(m);
+  return static_cast<float>(geometry::nice_min_angle(a, b, c, skip));
 }
 
 struct UpperPoint {
