@@ -7,13 +7,13 @@
 // degree-2 graph and classified by nesting or by hole seeds.
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <memory>
 #include <numeric>
 #include <string>
 
 #include "domain/valid_domain.hpp"
+#include "geometry/format.hpp"
 #include "geometry/predicates.hpp"
 
 namespace nicemesh::detail {
@@ -22,14 +22,8 @@ namespace {
 using geometry::orient2d;
 using geometry::SegmentRelation;
 
-std::string num(double value) {
-  std::array<char, 64> buffer{};
-  auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (ec != std::errc()) return "?";
-  return std::string(buffer.data(), end);
-}
-
-std::string pt(const Point& p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+// Coordinates in messages: the shortest text that reads back exactly.
+using geometry::format_point;
 
 std::string list_of(const std::vector<std::uint32_t>& items, std::size_t max_items = 10) {
   std::string out;
@@ -195,7 +189,7 @@ class Validator {
 
  private:
   // --- messages ------------------------------------------------------------
-  std::string vtx(std::uint32_t v) const { return "vertex " + std::to_string(v) + " " + pt(in_.points[v]); }
+  std::string vtx(std::uint32_t v) const { return "vertex " + std::to_string(v) + " " + format_point(in_.points[v]); }
   std::string seg(const Edge& e) const {
     std::string s = "segment " + std::to_string(e.input) + " (" + vtx(e.a) + " - " + vtx(e.b) + ")";
     if (ring_mode_) s += " of ring " + std::to_string(e.ring);
@@ -213,7 +207,7 @@ class Validator {
     for (std::uint32_t i = 0; i < n; ++i) {
       const Point& p = in_.points[i];
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-        throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate " + pt(p) +
+        throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate " + format_point(p) +
                              " (NaN and infinity are not allowed)",
                          {i}, {p});
       }
@@ -294,7 +288,7 @@ class Validator {
           "dropped " + std::to_string(dropped) + " zero-length segment" + (dropped > 1 ? "s" : "") +
           (ring_mode_ ? " between duplicate consecutive vertices" : " (coincident endpoints)") +
           " (e.g. segment " + std::to_string(example) + ": vertex " + std::to_string(g.a) + " = vertex " +
-          std::to_string(g.b) + " " + pt(in_.points[g.a]) + ")");
+          std::to_string(g.b) + " " + format_point(in_.points[g.a]) + ")");
     }
     if (!ring_mode_) {
       // Exact duplicate segments (same two endpoints, either direction).
@@ -499,7 +493,7 @@ class Validator {
       const double den = (b.x - a.x) * (d.y - c.y) - (b.y - a.y) * (d.x - c.x);
       const double t = ((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x)) / den;
       const Point at{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-      throw InputError(prefix + seg(e) + " and " + seg(f) + " cross near " + pt(at), ids, {a, b, c, d, at});
+      throw InputError(prefix + seg(e) + " and " + seg(f) + " cross near " + format_point(at), ids, {a, b, c, d, at});
     }
     if (rel == SegmentRelation::touch) {
       // An endpoint of one lies in the interior of the other (a T-junction).
@@ -666,19 +660,19 @@ class Validator {
       for (std::uint32_t h = 0; h < in_.holes.size(); ++h) {
         const Point& s = in_.holes[h];
         if (!std::isfinite(s.x) || !std::isfinite(s.y)) {
-          throw InputError("hole seed " + std::to_string(h) + " has a non-finite coordinate " + pt(s), {h},
+          throw InputError("hole seed " + std::to_string(h) + " has a non-finite coordinate " + format_point(s), {h},
                            {s});
         }
         grid_->for_each_in_cell(grid_->col(s.x), grid_->row(s.y), [&](std::uint32_t k) {
           if (geometry::on_segment(s, in_.points[edges_[k].a], in_.points[edges_[k].b])) {
-            throw InputError("hole seed " + std::to_string(h) + " " + pt(s) + " lies on " + seg(edges_[k]) +
+            throw InputError("hole seed " + std::to_string(h) + " " + format_point(s) + " lies on " + seg(edges_[k]) +
                                  "; a seed must lie strictly inside its hole",
                              {h, edges_[k].input}, {s});
           }
         });
         const std::vector<std::uint32_t> around = containers(s, kNone);
         if (around.empty()) {
-          throw InputError("hole seed " + std::to_string(h) + " " + pt(s) +
+          throw InputError("hole seed " + std::to_string(h) + " " + format_point(s) +
                                " lies in no hole: it is outside every boundary loop",
                            {h}, {s});
         }
@@ -699,7 +693,7 @@ class Validator {
           }
           const int seed = seed_of[l] >= 0 ? seed_of[l] : seed_of[static_cast<std::uint32_t>(parent_loop[l])];
           throw InputError(loop_name(l) + " has holes on both sides (hole seed " + std::to_string(seed) +
-                               " " + pt(in_.holes[static_cast<std::uint32_t>(seed)]) +
+                               " " + format_point(in_.holes[static_cast<std::uint32_t>(seed)]) +
                                " makes one side a hole and the other side is not domain either)",
                            {loops_[l].verts[0]}, {in_.points[loops_[l].verts[0]]});
         }

@@ -8,9 +8,12 @@
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
 #include <nlohmann/json.hpp>
+#include <exception>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "domain/valid_domain.hpp"
 
 namespace nicemesh::testgen {
 
@@ -83,6 +86,27 @@ std::string rings_json(const Generated& g) {
     rings.push_back(std::move(r));
   }
   return rings.dump();
+}
+
+// Empty if the library's own validation takes the generated domain as it
+// is: nothing merged or dropped, no warning but a ring reorientation.
+// Otherwise what is wrong (a generator bug, not an engine failure).
+template <class Generated>
+std::string validation_problem(const Generated& g) {
+  try {
+    const nicemesh::detail::ValidDomain v = nicemesh::detail::validate(g.domain());
+    if (v.rings.size() != g.rings.size())
+      return "validation found " + std::to_string(v.rings.size()) + " rings, generated " +
+             std::to_string(g.rings.size());
+    if (v.points.size() != g.vertex_count())
+      return "validation kept " + std::to_string(v.points.size()) + " points of " +
+             std::to_string(g.vertex_count());
+    for (const auto& w : v.warnings)
+      if (w.rfind("reoriented", 0) != 0) return "validation warning: " + w;
+  } catch (const std::exception& e) {
+    return std::string("validation rejected it: ") + e.what();
+  }
+  return {};
 }
 
 // The shortest edge of the rings relative to their extent (the larger of

@@ -42,6 +42,7 @@ namespace nicemesh::testgen::general {
 using testgen::apply_transform;
 using testgen::rings_json;
 using testgen::Rng;
+using testgen::validation_problem;
 using testgen::Transform;
 using testgen::transform_name;
 
@@ -618,19 +619,7 @@ inline GeneratedDomain generate_general(Family family, std::uint64_t seed) {
 // reorientation allowed), and the family's angle promise kept. Otherwise
 // what is wrong: a generator bug, not an engine failure.
 inline std::string generator_problem(const GeneratedDomain& g) {
-  try {
-    const nicemesh::detail::ValidDomain v = nicemesh::detail::validate(g.domain());
-    if (v.rings.size() != g.rings.size())
-      return "validation found " + std::to_string(v.rings.size()) + " rings, generated " +
-             std::to_string(g.rings.size());
-    if (v.points.size() != g.vertex_count())
-      return "validation kept " + std::to_string(v.points.size()) + " points of " +
-             std::to_string(g.vertex_count());
-    for (const auto& w : v.warnings)
-      if (w.rfind("reoriented", 0) != 0) return "validation warning: " + w;
-  } catch (const std::exception& e) {
-    return std::string("validation rejected it: ") + e.what();
-  }
+  if (std::string problem = validation_problem(g); !problem.empty()) return problem;
   if (g.family == Family::moderate && g.min_angle_deg < 60 - 1e-9)
     return "moderate domain with an angle of " + std::to_string(g.min_angle_deg) + " degrees";
   if (g.family == Family::spike && !(g.min_angle_deg >= 1 - 1e-6 && g.min_angle_deg <= 30 + 1e-6))

@@ -695,19 +695,7 @@ inline std::string generator_problem(const GeneratedDomain& g) {
         return "ring " + std::to_string(r) + " edge " + std::to_string(k) +
                " is not axis-parallel or has length 0";
     }
-  try {
-    const nicemesh::detail::ValidDomain v = nicemesh::detail::validate(g.domain());
-    if (v.rings.size() != g.rings.size())
-      return "validation found " + std::to_string(v.rings.size()) + " rings, generated " +
-             std::to_string(g.rings.size());
-    if (v.points.size() != g.vertex_count())
-      return "validation kept " + std::to_string(v.points.size()) + " points of " +
-             std::to_string(g.vertex_count());
-    for (const auto& w : v.warnings)
-      if (w.rfind("reoriented", 0) != 0) return "validation warning: " + w;
-  } catch (const std::exception& e) {
-    return std::string("validation rejected it: ") + e.what();
-  }
+  if (std::string problem = validation_problem(g); !problem.empty()) return problem;
   return {};
 }
 
