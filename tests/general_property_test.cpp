@@ -44,9 +44,10 @@ using gen::GeneratedDomain;
 // G3's c of the general engine; an input corner smaller than that bounds the
 // mesh's smallest angle instead.
 constexpr double kMinAngle = 25.0;
-// The exact right-angle test is check().non_obtuse; the report's
-// floating-point angles may show 90 + a few ulps for an exact right angle.
-constexpr double kMaxAngle = 90.0 + 1e-9;
+// The exact right-angle test is check().non_obtuse (G2 within its rounding
+// tolerance of 1e-7 degrees); the report's floating-point angles may show
+// 90 plus that tolerance plus a few ulps.
+constexpr double kMaxAngle = 90.0 + 2e-7;
 // An unsplit input corner reappears in the mesh, recomputed from rounded
 // differences: allow that rounding below the input angle.
 constexpr double kAngleSlack = 1e-7;
@@ -328,7 +329,8 @@ TEST(GeneralGenerators, FamiliesHaveTheirFeatures) {
   // Slits: an edge shorter than 1e-2 of the extent; near-collinear runs: a
   // corner turning by less than 1e-4 radians (but more than 0).
   int thin = 0;
-  each(Family::slit, [&](const GeneratedDomain& g) { thin += nicemesh::testgen::shortest_relative_edge(g.rings) < 1e-2; });
+  each(Family::slit,
+       [&](const GeneratedDomain& g) { thin += nicemesh::testgen::shortest_relative_edge(g.rings) < 1e-2; });
   EXPECT_GT(thin, 40);
   int nearly_straight = 0;
   each(Family::near_collinear, [&](const GeneratedDomain& g) {

@@ -114,9 +114,16 @@ Result mesh(const Domain& domain, const Options& options = {});
 
 // Result of the exact checker (guarantees G1 and G2 of the design notes).
 struct CheckReport {
-  bool valid = false;            // G1 holds: conforming, exact cover, no folds
-  bool non_obtuse = false;       // G2 holds: every angle exactly <= 90 degrees
-  std::size_t obtuse_triangles = 0;
+  bool valid = false;  // G1 holds: conforming, exact cover, no folds
+  // G2 holds: every angle <= 90 degrees, exactly on the doubles, up to the
+  // rounding tolerance of 1e-7 degrees for right angles at rounded points on
+  // slanted segments (see src/check/checker.cpp).
+  bool non_obtuse = false;
+  std::size_t obtuse_triangles = 0;  // triangles with an angle beyond 90 + 1e-7 degrees
+  // Angles over 90 degrees but within the tolerance, and the largest excess
+  // (degrees, floating point); 0 means the mesh is exactly non-obtuse.
+  std::size_t angles_over_90 = 0;
+  double max_angle_excess_deg = 0;
   std::size_t vertices = 0;
   std::size_t triangles = 0;
   double min_angle_deg = 0;

@@ -57,10 +57,19 @@
 // needs two parts of the input boundary within 2 delta of each other (in
 // practice: a rounded vertex within a few ulps of a corner); this checker
 // does not test for such a crossing, where triangles could overlap by an
-// ulp-sized sliver. G2 (non-obtuse) and everything else are decided exactly
-// on the written coordinates, rounded vertices included. CheckReport counts
+// ulp-sized sliver. Everything else is decided exactly on the written
+// coordinates, rounded vertices included. CheckReport counts
 // the vertices accepted by the tolerance only (boundary_vertices_off_segment)
 // and their largest distance to the segment (max_boundary_offset).
+//
+// G2 (non-obtuse) is decided exactly on the written coordinates against
+// 90 degrees plus kRightAngleToleranceDeg (1e-7 degrees): a right angle at a
+// rounded perpendicular foot on a slanted segment is tipped over 90 by about
+// an ulp over the cell size, which no exact construction on doubles can
+// avoid (design notes section 4; certified rounding is the later step). An
+// angle beyond the tolerance is a G2 failure. Angles over 90 within it are
+// counted (angles_over_90) with the largest excess (max_angle_excess_deg),
+// so "exactly non-obtuse" is visible as angles_over_90 == 0.
 //
 // The total area is still compared in long double against the exact domain
 // area, with a rigorous error bound (plus 2 delta |b - a| per segment that
@@ -90,6 +99,17 @@ namespace {
 constexpr std::size_t kMaxProblems = 20;
 
 using geometry::format_point;
+
+// By how much the angle a-o-b exceeds 90 degrees (degrees, floating point,
+// for the report): asin(-cos) of the angle, accurate at tiny excesses where
+// angle_deg's 90 + x loses x to rounding.
+double angle_excess_deg(const Point& o, const Point& a, const Point& b) {
+  const long double ux = static_cast<long double>(a.x) - o.x, uy = static_cast<long double>(a.y) - o.y;
+  const long double vx = static_cast<long double>(b.x) - o.x, vy = static_cast<long double>(b.y) - o.y;
+  const long double c = (ux * vx + uy * vy) / std::sqrt((ux * ux + uy * uy) * (vx * vx + vy * vy));
+  return static_cast<double>(std::asin(std::min(1.0L, std::max(0.0L, -c))) * 180.0L /
+                             3.14159265358979323846L);
+}
 
 // Collects findings; keeps the first kMaxProblems - 1 and then one line that
 // says how many more there were. finish() must be called before the report
@@ -460,7 +480,8 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
   }
   report.valid = problems.total() == 0;
 
-  // --- G2: every angle exactly <= 90 degrees; statistics.
+  // --- G2: every angle <= 90 degrees (exact, with the rounding tolerance);
+  // statistics.
   double min_angle = 180, max_angle = 0;
   bool any_angle = false;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
@@ -473,7 +494,13 @@ CheckReport check(const Domain& domain, const Mesh& mesh) {
       any_angle = true;
       min_angle = std::min(min_angle, angle);
       max_angle = std::max(max_angle, angle);
-      if (!obtuse && geometry::dot_sign(o, p, q) < 0) {
+      if (geometry::dot_sign(o, p, q) >= 0) continue;
+      if (!geometry::obtuse_beyond_tolerance(o, p, q)) {
+        ++report.angles_over_90;
+        report.max_angle_excess_deg = std::max(report.max_angle_excess_deg, angle_excess_deg(o, p, q));
+        continue;
+      }
+      if (!obtuse) {
         obtuse = true;
         char buffer[64];
         std::snprintf(buffer, sizeof buffer, "%.17g", angle);

@@ -167,21 +167,42 @@ TEST(Checker, DetectsObtuseTriangle) {
   EXPECT_TRUE(mentions(report, "obtuse")) << all_problems(report);
 }
 
-TEST(Checker, ObtuseByOneUlpIsDetectedExactly) {
+TEST(Checker, AngleOverNinetyWithinTheToleranceIsCountedNotFailed) {
   // A right angle at (0, 0), then the apex moved left by one ulp: the float
-  // angle still prints as 90, the exact dot product is negative.
+  // angle still prints as 90, the exact dot product is negative. G2 accepts
+  // it (1e-7 degrees of rounding tolerance) and the report counts it.
   const double left = std::nextafter(0.0, -1.0);
   const Domain right = Domain::from_rings({{{0, 0}, {1, 0}, {0, 1}}});
-  const Domain obtuse = Domain::from_rings({{{0, 0}, {1, 0}, {left, 1}}});
+  const Domain tipped = Domain::from_rings({{{0, 0}, {1, 0}, {left, 1}}});
   Mesh mesh;
   mesh.vertices = {{0, 0}, {1, 0}, {0, 1}};
   mesh.triangles = {{0, 1, 2}};
-  EXPECT_TRUE(check(right, mesh).ok());
+  const CheckReport exact = check(right, mesh);
+  EXPECT_TRUE(exact.ok());
+  EXPECT_EQ(exact.angles_over_90, 0u);
+  EXPECT_EQ(exact.max_angle_excess_deg, 0.0);
   mesh.vertices[2].x = left;
-  const CheckReport report = check(obtuse, mesh);
+  const CheckReport report = check(tipped, mesh);
+  EXPECT_TRUE(report.ok()) << all_problems(report);
+  EXPECT_EQ(report.obtuse_triangles, 0u);
+  EXPECT_EQ(report.angles_over_90, 1u);
+  EXPECT_GT(report.max_angle_excess_deg, 0.0);
+  EXPECT_LT(report.max_angle_excess_deg, 1e-7);
+}
+
+TEST(Checker, AngleJustBeyondTheToleranceIsObtuse) {
+  // 90 + 1.01e-7 degrees at (0, 0): beyond G2's tolerance, decided exactly.
+  const double e = std::tan(1.01e-7 * 3.14159265358979323846 / 180.0);
+  const Domain domain = Domain::from_rings({{{0, 0}, {1, 0}, {-e, 1}}});
+  Mesh mesh;
+  mesh.vertices = {{0, 0}, {1, 0}, {-e, 1}};
+  mesh.triangles = {{0, 1, 2}};
+  const CheckReport report = check(domain, mesh);
   EXPECT_TRUE(report.valid) << all_problems(report);
   EXPECT_FALSE(report.non_obtuse);
   EXPECT_EQ(report.obtuse_triangles, 1u);
+  EXPECT_EQ(report.angles_over_90, 0u);
+  EXPECT_TRUE(mentions(report, "obtuse")) << all_problems(report);
 }
 
 TEST(Checker, DetectsUncoveredSegment) {

@@ -415,6 +415,8 @@ int run_check(const std::vector<std::string>& args) {
       {"obtuse_triangles", report.obtuse_triangles},
       {"min_angle_deg", report.min_angle_deg},
       {"max_angle_deg", report.max_angle_deg},
+      {"angles_over_90", report.angles_over_90},
+      {"max_angle_excess_deg", report.max_angle_excess_deg},
       {"boundary_vertices_off_segment", report.boundary_vertices_off_segment},
       {"max_boundary_offset", report.max_boundary_offset},
       {"problems", report.problems},

@@ -186,6 +186,34 @@ int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d) {
 
 int dot_sign(const Point& o, const Point& a, const Point& b) { return dot_sign4(a, o, b, o); }
 
+namespace {
+// sin^2(1e-7 degrees) = 3.0461741978...e-18, rounded down.
+constexpr double kSin2RightAngleTolerance = 3.0461741e-18;
+static_assert(kRightAngleToleranceDeg == 1e-7,
+              "kSin2RightAngleTolerance belongs to a tolerance of 1e-7 degrees");
+}  // namespace
+
+bool obtuse_beyond_tolerance(const Point& o, const Point& a, const Point& b) {
+  if (dot_sign(o, a, b) >= 0) return false;
+  // Filter in long double (range enough for any squared double difference):
+  // the ratio d^2 / (|u|^2 |v|^2) carries a relative error of a few ulps,
+  // so 10 % margins around sin^2(tol) are certain.
+  const long double ux = static_cast<long double>(a.x) - o.x, uy = static_cast<long double>(a.y) - o.y;
+  const long double vx = static_cast<long double>(b.x) - o.x, vy = static_cast<long double>(b.y) - o.y;
+  const long double d = ux * vx + uy * vy;
+  const long double n = (ux * ux + uy * uy) * (vx * vx + vy * vy);
+  if (std::isfinite(static_cast<double>(n)) && n > 0) {
+    const long double r = d * d / n;
+    if (r > 1.1L * kSin2RightAngleTolerance) return true;
+    if (r < 0.9L * kSin2RightAngleTolerance) return false;
+  }
+  const mpq_class qux = mpq_class(a.x) - mpq_class(o.x), quy = mpq_class(a.y) - mpq_class(o.y);
+  const mpq_class qvx = mpq_class(b.x) - mpq_class(o.x), qvy = mpq_class(b.y) - mpq_class(o.y);
+  const mpq_class qd = qux * qvx + quy * qvy;
+  const mpq_class qn = (qux * qux + quy * quy) * (qvx * qvx + qvy * qvy);
+  return qd * qd > mpq_class(kSin2RightAngleTolerance) * qn;
+}
+
 int compare_squared_distance(const Point& a, const Point& b, const Point& c, const Point& d) {
   mpq_class dx1 = mpq_class(a.x) - mpq_class(b.x), dy1 = mpq_class(a.y) - mpq_class(b.y);
   mpq_class dx2 = mpq_class(c.x) - mpq_class(d.x), dy2 = mpq_class(c.y) - mpq_class(d.y);
@@ -204,7 +232,8 @@ SegmentRelation segment_relation(const Point& a, const Point& b, const Point& c,
   const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
   if (o1 == 0 && o2 == 0) {
     // Collinear: project on the dominant axis and intersect the intervals.
-    const bool use_x = std::fabs(b.x - a.x) + std::fabs(d.x - c.x) >= std::fabs(b.y - a.y) + std::fabs(d.y - c.y);
+    const bool use_x =
+        std::fabs(b.x - a.x) + std::fabs(d.x - c.x) >= std::fabs(b.y - a.y) + std::fabs(d.y - c.y);
     auto key = [&](const Point& p) { return use_x ? p.x : p.y; };
     double lo1 = std::min(key(a), key(b)), hi1 = std::max(key(a), key(b));
     double lo2 = std::min(key(c), key(d)), hi2 = std::max(key(c), key(d));

@@ -21,6 +21,20 @@ int orient2d(const Point& a, const Point& b, const Point& c);
 // this is -1, a right angle iff 0.
 int dot_sign(const Point& o, const Point& a, const Point& b);
 
+// G2's tolerance where rounding prevents an exact right angle (issue 3,
+// design notes G2): an angle may exceed 90 degrees by at most this much.
+// Rectilinear constructions and points the engine can place exactly keep
+// every angle exactly <= 90; a perpendicular foot on a slanted segment is
+// rarely a pair of doubles, and rounding it tips the right angle by about
+// one ulp over the cell size, far below this bound.
+constexpr double kRightAngleToleranceDeg = 1e-7;
+
+// True iff the angle a-o-b exceeds 90 degrees by more than the tolerance,
+// i.e. (a - o) . (b - o) < -sin(tol) |a - o| |b - o| (decided exactly, with
+// sin^2(tol) rounded down so that the test never accepts more than the
+// tolerance).
+bool obtuse_beyond_tolerance(const Point& o, const Point& a, const Point& b);
+
 // Sign of (a - b) . (c - d): general form of dot_sign.
 int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d);
 
@@ -32,10 +46,10 @@ bool on_segment(const Point& p, const Point& a, const Point& b);
 
 // How two closed segments meet (exact).
 enum class SegmentRelation {
-  disjoint,        // no common point
-  cross,           // proper crossing at one interior point of both
-  touch,           // one common point that is an endpoint of at least one
-  overlap,         // collinear with a common part of positive length
+  disjoint,  // no common point
+  cross,     // proper crossing at one interior point of both
+  touch,     // one common point that is an endpoint of at least one
+  overlap,   // collinear with a common part of positive length
 };
 SegmentRelation segment_relation(const Point& a, const Point& b, const Point& c, const Point& d);
 

@@ -13,12 +13,14 @@ namespace nicemesh::geometry {
 namespace {
 
 int gmp_orient(const Point& a, const Point& b, const Point& c) {
-  const mpq_class d = (mpq_class(b.x) - a.x) * (mpq_class(c.y) - a.y) - (mpq_class(b.y) - a.y) * (mpq_class(c.x) - a.x);
+  const mpq_class d =
+      (mpq_class(b.x) - a.x) * (mpq_class(c.y) - a.y) - (mpq_class(b.y) - a.y) * (mpq_class(c.x) - a.x);
   return sgn(d);
 }
 
 int gmp_dot4(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const mpq_class v = (mpq_class(a.x) - b.x) * (mpq_class(c.x) - d.x) + (mpq_class(a.y) - b.y) * (mpq_class(c.y) - d.y);
+  const mpq_class v =
+      (mpq_class(a.x) - b.x) * (mpq_class(c.x) - d.x) + (mpq_class(a.y) - b.y) * (mpq_class(c.y) - d.y);
   return sgn(v);
 }
 
@@ -49,6 +51,56 @@ TEST(Predicates, AgreeWithGmpOnNearlyDegenerateInput) {
     ASSERT_EQ(dot_sign(a, b, d), gmp_dot4(b, a, d, a)) << trial;
   }
   EXPECT_GT(naive_wrong, 100);  // the hard cases were really exercised
+}
+
+// The right-angle tolerance: an angle 90 + x degrees at o = (0, 0) between
+// (1, 0) and (-tan x, 1).
+bool tipped_beyond(double excess_deg, double scale = 1, double offset = 0) {
+  const double e = std::tan(excess_deg * 3.14159265358979323846 / 180.0);
+  const Point o{offset, offset};
+  return obtuse_beyond_tolerance(o, {offset + scale, offset}, {offset - e * scale, offset + scale});
+}
+
+TEST(Predicates, RightAngleToleranceSeparatesJustInsideFromJustBeyond) {
+  EXPECT_EQ(kRightAngleToleranceDeg, 1e-7);
+  // Exact right angles and acute angles are never beyond.
+  EXPECT_FALSE(obtuse_beyond_tolerance({0, 0}, {1, 0}, {0, 1}));
+  EXPECT_FALSE(obtuse_beyond_tolerance({0, 0}, {1, 0}, {1, 1}));
+  // One ulp over 90 degrees, and 0.99 of the tolerance: within it.
+  EXPECT_FALSE(obtuse_beyond_tolerance({0, 0}, {1, 0}, {std::nextafter(0.0, -1.0), 1}));
+  EXPECT_FALSE(tipped_beyond(0.99e-7));
+  // 1.01 of the tolerance and clearly obtuse angles: beyond it.
+  EXPECT_TRUE(tipped_beyond(1.01e-7));
+  EXPECT_TRUE(tipped_beyond(1e-3));
+  EXPECT_TRUE(obtuse_beyond_tolerance({0, 0}, {1, 0}, {-1, 1}));
+  // The same decisions far from the origin and at tiny and huge scales
+  // (the exact stage decides where the filter cannot).
+  for (double scale : {1e-6, 1e6, 1e-150, 1e150}) {
+    EXPECT_FALSE(tipped_beyond(0.99e-7, scale)) << scale;
+    EXPECT_TRUE(tipped_beyond(1.01e-7, scale)) << scale;
+  }
+  // At 1e6 the apex's x is rounded to an ulp of 1e6 (a few % of the tip).
+  EXPECT_FALSE(tipped_beyond(0.9e-7, 1, 1e6));
+  EXPECT_TRUE(tipped_beyond(1.1e-7, 1, 1e6));
+}
+
+TEST(Predicates, RightAngleToleranceAgreesWithGmpNearTheBound) {
+  // sin^2 of the tolerance as the predicate uses it (rounded down).
+  const mpq_class s2(3.0461741e-18);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1), ex(0.9e-7, 1.1e-7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Point o{u(rng) * 100, u(rng) * 100};
+    const double phi = u(rng) * 3.14159265358979323846, r1 = 1 + u(rng) * 0.5, r2 = 1 + u(rng) * 0.5;
+    const double psi = phi + (90 + ex(rng)) * 3.14159265358979323846 / 180.0;
+    const Point a{o.x + r1 * std::cos(phi), o.y + r1 * std::sin(phi)};
+    const Point b{o.x + r2 * std::cos(psi), o.y + r2 * std::sin(psi)};
+    const mpq_class ux = mpq_class(a.x) - o.x, uy = mpq_class(a.y) - o.y;
+    const mpq_class vx = mpq_class(b.x) - o.x, vy = mpq_class(b.y) - o.y;
+    const mpq_class d = ux * vx + uy * vy;
+    const bool beyond = sgn(d) < 0 && d * d > s2 * (ux * ux + uy * uy) * (vx * vx + vy * vy);
+    ASSERT_EQ(obtuse_beyond_tolerance(o, a, b), beyond) << trial;
+  }
 }
 
 }  // namespace

@@ -3,23 +3,35 @@
 // only for ranking.
 #pragma once
 
-#include "geometry/predicates.hpp"
-
 #include <algorithm>
+
+#include "geometry/predicates.hpp"
 
 namespace nicemesh::geometry {
 
+// How a construction's right angles are judged: exactly (<= 90 degrees on
+// the doubles), or within G2's rounding tolerance (kRightAngleToleranceDeg),
+// for constructions whose perpendicular feet on slanted segments cannot be
+// represented exactly.
+enum class RightAngles { exact, within_tolerance };
+
 // Is (a, b, c) counter-clockwise with no obtuse angle? (exact)
-inline bool nice_triangle(const Point& a, const Point& b, const Point& c) {
-  return orient2d(a, b, c) > 0 && dot_sign(a, b, c) >= 0 && dot_sign(b, c, a) >= 0 && dot_sign(c, a, b) >= 0;
+inline bool nice_triangle(const Point& a, const Point& b, const Point& c,
+                          RightAngles mode = RightAngles::exact) {
+  if (orient2d(a, b, c) <= 0) return false;
+  if (mode == RightAngles::exact)
+    return dot_sign(a, b, c) >= 0 && dot_sign(b, c, a) >= 0 && dot_sign(c, a, b) >= 0;
+  return !obtuse_beyond_tolerance(a, b, c) && !obtuse_beyond_tolerance(b, c, a) &&
+         !obtuse_beyond_tolerance(c, a, b);
 }
 
 // Smallest angle (degrees) of (a, b, c) if it is counter-clockwise and has no
-// obtuse angle (both exact), else -1. `skip` (0, 1, 2 for a, b, c) names a
+// obtuse angle (both exact; right angles judged by `mode`), else -1. `skip` (0, 1, 2 for a, b, c) names a
 // corner whose angle does not count, e.g. an input angle kept whole (G3
 // bounds it by the input angle itself).
-inline double nice_min_angle(const Point& a, const Point& b, const Point& c, int skip = -1) {
-  if (!nice_triangle(a, b, c)) return -1;
+inline double nice_min_angle(const Point& a, const Point& b, const Point& c, int skip = -1,
+                             RightAngles mode = RightAngles::exact) {
+  if (!nice_triangle(a, b, c, mode)) return -1;
   const double x = angle_deg(a, b, c), y = angle_deg(b, c, a);
   const double angles[3] = {x, y, 180.0 - x - y};
   double m = 180;
