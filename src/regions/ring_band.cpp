@@ -1,11 +1,5 @@
 #include "regions/ring_band.hpp"
 
-#include "geometry/format.hpp"
-#include "geometry/point_key.hpp"
-#include "geometry/predicates.hpp"
-#include "geometry/segment_point.hpp"
-#include "geometry/triangle_quality.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +8,12 @@
 #include <string>
 #include <unordered_map>
 #include <utility>
+
+#include "geometry/format.hpp"
+#include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -26,15 +26,26 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr float kUnreached = -1.0f;
 constexpr float kStartScore = 1e9f;
 
+// Tents at convex staircase corners, at these fractions of the sides.
+constexpr int kTentScales = 3;
+constexpr double kTentScale[kTentScales] = {1.0, 0.75, 0.5};
+// Lower nodes per staircase vertex: the vertex, a split-ear midpoint, and
+// two points per tent scale.
+constexpr std::size_t kSlots = 2 + 2 * kTentScales;
+
 using geometry::format_point;
 
 double dist(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 
+// Right angles on slanted edges (perpendicular feet) are rounded, so the
+// band judges them within G2's tolerance (geometry/predicates.hpp).
+constexpr auto kRightAngles = geometry::RightAngles::within_tolerance;
+
 // The program's score of a triangle: its smallest angle, -1 if it is not
-// counter-clockwise and non-obtuse (exact).
+// counter-clockwise and non-obtuse (exact, within the tolerance).
 float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1) {
-  return static_cast<float>(geometry::nice_min_angle(a, b, c, skip));
+  return static_cast<float>(geometry::nice_min_angle(a, b, c, skip, kRightAngles));
 }
 
 struct UpperPoint {
@@ -49,9 +60,9 @@ struct UpperPoint {
 
 struct LowerNode {
   Point p;
-  double pos = 0;          // unwrapped arc length of the nearest ring point
-  double g = 0;            // cell size
-  std::int32_t stair = -1; // staircase vertex (rotated index), -1 for a split-ear or tent point
+  double pos = 0;           // unwrapped arc length of the nearest ring point
+  double g = 0;             // cell size
+  std::int32_t stair = -1;  // staircase vertex (rotated index), -1 for a split-ear or tent point
 };
 
 // A step along the lower chain to node `to`, with the triangles it fixes
@@ -65,6 +76,21 @@ struct LowerMove {
 };
 
 LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
+
+// A wanted point on a ring edge. Feet and projections make right angles
+// with the staircase (the foot with the segment to it; a projection with a
+// staircase side), so they are placed as precisely as doubles allow: the
+// foot rounded (its right angle then holds within G2's tolerance), a
+// projection with the staircase vertex's y (horizontal) or x (vertical)
+// copied exactly, so that its right angle at the staircase is exact.
+// Gap points need no right angle and may move to an exact point nearby.
+struct EdgeCandidate {
+  enum Kind : std::uint8_t { foot, horizontal, vertical, gap };
+  double t = 0;
+  double g = 0;  // cell size there
+  Kind kind = gap;
+  double fixed = 0;  // the copied coordinate of a projection
+};
 
 struct Back {
   std::int32_t node = -1;
@@ -90,17 +116,20 @@ class RingBand {
   void walk_ring();
   Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const;
   void build_upper();
-  std::vector<std::vector<std::pair<double, double>>> edge_candidates();
+  std::vector<std::vector<EdgeCandidate>> edge_candidates();
   void add_ring_points(std::size_t k, double theta);
-  void add_edge_points(std::size_t k, std::vector<std::pair<double, double>>& c);
+  void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c);
   void build_lower();
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
   const UpperPoint& up(std::int64_t x) const { return upper_[static_cast<std::size_t>(x % m_)]; }
-  double up_pos(std::int64_t x) const { return upper_[static_cast<std::size_t>(x % m_)].pos + S_ * (x / m_ - 1); }
+  double up_pos(std::int64_t x) const {
+    return upper_[static_cast<std::size_t>(x % m_)].pos + S_ * (x / m_ - 1);
+  }
   bool covers_reflex(std::uint32_t node, const Point& a, const Point& b, const Point& c) const;
-  float upper_step(std::uint32_t node, std::int64_t x, std::int64_t y, std::vector<std::array<Point, 3>>* out) const;
+  float upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
+                   std::vector<std::array<Point, 3>>* out) const;
   float lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
                    std::vector<std::array<Point, 3>>* out) const;
   float solve(std::int64_t x0, bool keep_back);
@@ -136,7 +165,8 @@ class RingBand {
   double grid_ = 0;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> stair_grid_;
   std::uint64_t grid_key(double x, double y) const {
-    const auto i = static_cast<std::int64_t>(std::floor(x / grid_)), j = static_cast<std::int64_t>(std::floor(y / grid_));
+    const auto i = static_cast<std::int64_t>(std::floor(x / grid_)),
+               j = static_cast<std::int64_t>(std::floor(y / grid_));
     return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint64_t>(j & 0xFFFFFFFF);
   }
 };
@@ -164,7 +194,8 @@ RingBand::Foot RingBand::nearest_on_ring(const Point& p, std::vector<std::uint32
   const auto& qt = tree_.quadtree();
   Foot best;
   auto consider = [&](std::uint32_t e) {
-    const detail::SegmentFoot f = detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
+    const detail::SegmentFoot f =
+        detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
     const double d = dist(f.q, p);
     if (d < best.d) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
   };
@@ -203,12 +234,11 @@ std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
   return out;
 }
 
-// Wanted parameters on every ring edge (ring order), with the cell size
-// there: the feet and the horizontal and vertical projections of the
-// staircase vertices within reach. Also fills stair_pos_.
-std::vector<std::vector<std::pair<double, double>>> RingBand::edge_candidates() {
-  // Candidate parameters per edge: (t, cell size).
-  std::vector<std::vector<std::pair<double, double>>> cand(ring_edges_.size());
+// Wanted points on every ring edge (ring order): the feet and the
+// horizontal and vertical projections of the staircase vertices within
+// reach. Also fills stair_pos_.
+std::vector<std::vector<EdgeCandidate>> RingBand::edge_candidates() {
+  std::vector<std::vector<EdgeCandidate>> cand(ring_edges_.size());
   stair_pos_.resize(stairs_.vertices.size());
   std::vector<std::uint32_t> nearby;
   for (std::size_t i = 0; i < stairs_.vertices.size(); ++i) {
@@ -224,14 +254,16 @@ std::vector<std::vector<std::pair<double, double>>> RingBand::edge_candidates() 
       const double dx = q.x - a.x, dy = q.y - a.y;
       const double t = detail::foot_parameter(sv.p, a, q);
       const double d = std::fabs((sv.p.x - a.x) * dy - (sv.p.y - a.y) * dx) / std::hypot(dx, dy);
-      if (t > 0 && t < 1 && d <= reach) cand[k].push_back({t, sv.g});
+      if (t > 0 && t < 1 && d <= reach) cand[k].push_back({t, sv.g, EdgeCandidate::foot, 0});
       if (dy != 0) {
         const double th = (sv.p.y - a.y) / dy;
-        if (th > 0 && th < 1 && std::fabs(a.x + th * dx - sv.p.x) <= reach) cand[k].push_back({th, sv.g});
+        if (th > 0 && th < 1 && std::fabs(a.x + th * dx - sv.p.x) <= reach)
+          cand[k].push_back({th, sv.g, EdgeCandidate::horizontal, sv.p.y});
       }
       if (dx != 0) {
         const double tv = (sv.p.x - a.x) / dx;
-        if (tv > 0 && tv < 1 && std::fabs(a.y + tv * dy - sv.p.y) <= reach) cand[k].push_back({tv, sv.g});
+        if (tv > 0 && tv < 1 && std::fabs(a.y + tv * dy - sv.p.y) <= reach)
+          cand[k].push_back({tv, sv.g, EdgeCandidate::vertical, sv.p.x});
       }
     }
   }
@@ -282,7 +314,8 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   radii.erase(std::unique(radii.begin(), radii.end(), [](double x, double y) { return y < 1.03 * x; }),
               radii.end());
   std::sort(phis.begin(), phis.end());
-  phis.erase(std::unique(phis.begin(), phis.end(), [](double x, double y) { return y - x < 0.5; }), phis.end());
+  phis.erase(std::unique(phis.begin(), phis.end(), [](double x, double y) { return y - x < 0.5; }),
+             phis.end());
   for (double phi : phis) {
     const double ang = din - phi * kPi / 180.0;
     for (double r : radii) {
@@ -297,48 +330,66 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   }
 }
 
-// Optional points on ring edge k: the wanted parameters c, plus points
-// splitting gaps longer than 0.3 cell sides, minus near-duplicates; exact
-// on the segment where the input allows it.
-void RingBand::add_edge_points(std::size_t k, std::vector<std::pair<double, double>>& c) {
+// Optional points on ring edge k: the wanted points c, plus points
+// splitting gaps longer than 0.3 cell sides. Near-duplicates (closer than
+// 2 % of a cell side) are dropped unless both make right angles: a foot and
+// a projection a hair apart are different right angles, and the program
+// never uses both.
+void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
   const std::uint32_t e = ring_edges_[k];
   const Point& a = b_.vertices[b_.edges[e].a];
   const Point& q = b_.vertices[b_.edges[e].b];
   const double len = start_pos_[k + 1] - start_pos_[k];
-  std::sort(c.begin(), c.end());
-  std::vector<std::pair<double, double>> with_mids;
-  double prev_t = 0, prev_g = c.empty() ? len : c.front().second;
+  auto by_t = [](const EdgeCandidate& x, const EdgeCandidate& y) { return x.t < y.t; };
+  std::sort(c.begin(), c.end(), by_t);
+  std::vector<EdgeCandidate> with_gaps;
+  double prev_t = 0, prev_g = c.empty() ? len : c.front().g;
   for (std::size_t i = 0; i <= c.size(); ++i) {
-    const double t = i < c.size() ? c[i].first : 1.0;
-    const double g = i < c.size() ? c[i].second : prev_g;
+    const double t = i < c.size() ? c[i].t : 1.0;
+    const double g = i < c.size() ? c[i].g : prev_g;
     const double gap = (t - prev_t) * len;
     const double gl = std::min(g, prev_g);
     if (gap > 0.3 * gl) {
       const int pieces = std::max(2, static_cast<int>(std::ceil(gap / gl)));
-      for (int j = 1; j < pieces && j < 16; ++j) with_mids.push_back({prev_t + (t - prev_t) * j / pieces, gl});
+      for (int j = 1; j < pieces && j < 16; ++j)
+        with_gaps.push_back({prev_t + (t - prev_t) * j / pieces, gl, EdgeCandidate::gap, 0});
     }
-    if (i < c.size()) with_mids.push_back(c[i]);
+    if (i < c.size()) with_gaps.push_back(c[i]);
     prev_t = t;
     prev_g = g;
   }
-  std::sort(with_mids.begin(), with_mids.end());
+  std::stable_sort(with_gaps.begin(), with_gaps.end(), by_t);
+  const bool horizontal_edge = a.y == q.y, vertical_edge = a.x == q.x;
   double last = 0;
-  const bool axis = a.x == q.x || a.y == q.y;
-  for (const auto& [t, g] : with_mids) {
-    const double min_gap = 0.02 * g / len;
-    if (t - last < min_gap || 1 - t < min_gap) continue;
+  bool last_right = false;
+  for (const EdgeCandidate& ec : with_gaps) {
+    const double min_gap = 0.02 * ec.g / len;
+    const bool right = ec.kind != EdgeCandidate::gap;
+    if (1 - ec.t < min_gap || (ec.t - last < min_gap && !(right && last_right))) continue;
+    if (ec.t <= last) continue;
     UpperPoint ep;
-    if (axis) {
-      ep.p = a.y == q.y ? Point{a.x + t * (q.x - a.x), a.y} : Point{a.x, a.y + t * (q.y - a.y)};
+    const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);
+    if (horizontal_edge) {
+      ep.p = {ec.kind == EdgeCandidate::vertical ? ec.fixed : x, a.y};
+    } else if (vertical_edge) {
+      ep.p = {a.x, ec.kind == EdgeCandidate::horizontal ? ec.fixed : y};
+    } else if (ec.kind == EdgeCandidate::horizontal) {
+      ep.p = {x, ec.fixed};
+    } else if (ec.kind == EdgeCandidate::vertical) {
+      ep.p = {ec.fixed, y};
+    } else if (ec.kind == EdgeCandidate::foot) {
+      ep.p = geometry::point_on_segment(a, q, ec.t, 0).p;
     } else {
-      ep.p = geometry::point_on_segment(a, q, t, std::min(1e-3, 0.01 * g / len)).p;
+      ep.p = geometry::point_on_segment(a, q, ec.t, std::min(1e-3, 0.01 * ec.g / len)).p;
     }
     if (ep.p == a || ep.p == q) continue;
-    ep.pos = start_pos_[k] + t * len;
+    if (!upper_.empty() && upper_.back().p == ep.p) continue;
+    ep.pos = start_pos_[k] + ec.t * len;
     ep.edge = e;
     ep.optional = true;
     upper_.push_back(ep);
-    last = t;
+    last = ec.t;
+    last_right = right;
   }
 }
 
@@ -349,7 +400,7 @@ void RingBand::build_upper() {
   if (grid_ <= 0) grid_ = 1;
   for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
     stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
-  std::vector<std::vector<std::pair<double, double>>> cand = edge_candidates();
+  std::vector<std::vector<EdgeCandidate>> cand = edge_candidates();
   upper_.clear();
   for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
     const std::uint32_t e = ring_edges_[k];
@@ -395,7 +446,8 @@ void RingBand::build_lower() {
     const std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - start_pos_.begin()) - 1);
     const double to_vertex =
         std::min(p - start_pos_[k], start_pos_[std::min(k + 1, start_pos_.size() - 1)] - p) / sv.g;
-    const double score = nearest_on_ring(sv.p, nullptr).d / sv.g + (to_vertex < 3 ? 10 : 0) - 1e-3 * to_vertex;
+    const double score =
+        nearest_on_ring(sv.p, nullptr).d / sv.g + (to_vertex < 3 ? 10 : 0) - 1e-3 * to_vertex;
     if (score < best) {
       best = score;
       start = i;
@@ -420,22 +472,22 @@ void RingBand::build_lower() {
     throw MeshingError("the staircase of ring " + std::to_string(ring_) +
                            " does not go once around the ring (near " + format_point(stair_[0].p) + ")",
                        stair_[0].p);
-  // Nodes: 4i the staircase vertex i, 4i+1 the midpoint of a split ear at
-  // i, 4i+2 and 4i+3 the two points of a tent at the corner after i.
-  lower_.assign(4 * n + 1, LowerNode{});
+  // Nodes: kSlots i the staircase vertex i, kSlots i + 1 the midpoint of a
+  // split ear at i, then two points per tent scale at the corner after i.
+  lower_.assign(kSlots * n + 1, LowerNode{});
   for (std::size_t i = 0; i <= n; ++i)
-    lower_[4 * i] = LowerNode{stair_[i].p, P[i], stair_[i].g, static_cast<std::int32_t>(i)};
-  lower_moves_.assign(4 * n + 1, {});
-  std::vector<std::uint8_t> has_node(4 * n + 1, 0);
-  for (std::size_t i = 0; i <= n; ++i) has_node[4 * i] = 1;
-  auto node = [](std::size_t i) { return static_cast<std::uint32_t>(4 * i); };
+    lower_[kSlots * i] = LowerNode{stair_[i].p, P[i], stair_[i].g, static_cast<std::int32_t>(i)};
+  lower_moves_.assign(kSlots * n + 1, {});
+  std::vector<std::uint8_t> has_node(kSlots * n + 1, 0);
+  for (std::size_t i = 0; i <= n; ++i) has_node[kSlots * i] = 1;
+  auto node = [](std::size_t i) { return static_cast<std::uint32_t>(kSlots * i); };
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = node(i);
     auto& mv = lower_moves_[k];
     // Effective sides from i: to i+1, or to i+2 over an optional midpoint.
     std::vector<std::size_t> nexts{i + 1};
     if (i + 2 <= n && stair_[i + 1].optional) nexts.push_back(i + 2);
-    bool tent_done = false;
+    bool tent_done[kTentScales] = {};
     for (std::size_t j : nexts) {
       mv.push_back(side_move(node(j)));
       if (stair_[j].optional || j >= n) continue;
@@ -444,36 +496,40 @@ void RingBand::build_lower() {
       for (std::size_t l : thirds) {
         const Point &a = stair_[i].p, &c = stair_[j].p, &d = stair_[l].p;
         const int turn = orient2d(a, c, d);
-        if (turn > 0 && !tent_done) {
+        for (int ts = 0; ts < kTentScales && turn > 0; ++ts) {
+          if (tent_done[ts]) continue;
           // A tent at a corner of the interior region that points into the
-          // band (the band turns 270 degrees there): the points opposite
-          // the two sides, and three right triangles at the corner. The
-          // lower chain then runs diagonally, like the band of a 45-degree
-          // edge; without it the corner's sides see the ring only at
-          // grazing angles.
+          // band (the band turns 270 degrees there): points p1, p2 opposite
+          // the two sides at a fraction f of their lengths, and three right
+          // triangles at the corner (legs 1 : f, then f : f, then f : 1;
+          // f = 1/2 keeps 26.6 degrees). The lower chain then runs
+          // diagonally, like the band of a 45-degree edge; without it the
+          // corner's sides see the ring only at grazing angles. Smaller
+          // tents fit where the ring passes close to the corner.
+          const double f = kTentScale[ts];
           const double la = dist(a, c), lb = dist(d, c);
-          const Point p1{c.x - (d.x - c.x) / lb * la, c.y - (d.y - c.y) / lb * la};
-          const Point p2{c.x - (a.x - c.x) / la * lb, c.y - (a.y - c.y) / la * lb};
+          const Point p1{c.x - (d.x - c.x) / lb * la * f, c.y - (d.y - c.y) / lb * la * f};
+          const Point p2{c.x - (a.x - c.x) / la * lb * f, c.y - (a.y - c.y) / la * lb * f};
           bool inside = true;
           for (const Point& q : {p1, p2}) {
-            const Foot f = nearest_on_ring(q, nullptr);
-            const auto& ed = b_.edges[ring_edges_[f.k]];
-            if (!(f.d >= 0.3 * std::min(la, lb) && f.t > 0 && f.t < 1 &&
+            const Foot ft = nearest_on_ring(q, nullptr);
+            const auto& ed = b_.edges[ring_edges_[ft.k]];
+            if (!(ft.d >= 0.3 * f * std::min(la, lb) && ft.t > 0 && ft.t < 1 &&
                   orient2d(b_.vertices[ed.a], b_.vertices[ed.b], q) > 0))
               inside = false;
           }
-          if (inside) {
-            const float s = std::min({triangle_score(a, p1, c), triangle_score(c, p1, p2), triangle_score(c, p2, d)});
-            if (s >= 0) {
-              tent_done = true;
-              lower_[k + 2] = LowerNode{p1, P[i] + (P[j] - P[i]) * 0.75, stair_[i].g, -1};
-              lower_[k + 3] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25, stair_[i].g, -1};
-              has_node[k + 2] = has_node[k + 3] = 1;
-              mv.push_back({k + 2, s, {{{a, p1, c}, {c, p1, p2}, {c, p2, d}}}, 3, static_cast<std::int32_t>(j)});
-              lower_moves_[k + 2].push_back(side_move(k + 3));
-              lower_moves_[k + 3].push_back(side_move(node(l)));
-            }
-          }
+          if (!inside) continue;
+          const float sc =
+              std::min({triangle_score(a, p1, c), triangle_score(c, p1, p2), triangle_score(c, p2, d)});
+          if (sc < 0) continue;
+          tent_done[ts] = true;
+          const std::uint32_t t1 = k + 2 + 2 * static_cast<std::uint32_t>(ts), t2 = t1 + 1;
+          lower_[t1] = LowerNode{p1, P[i] + (P[j] - P[i]) * (1 - 0.25 * f), stair_[i].g, -1};
+          lower_[t2] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25 * f, stair_[i].g, -1};
+          has_node[t1] = has_node[t2] = 1;
+          mv.push_back({t1, sc, {{{a, p1, c}, {c, p1, p2}, {c, p2, d}}}, 3, static_cast<std::int32_t>(j)});
+          lower_moves_[t1].push_back(side_move(t2));
+          lower_moves_[t2].push_back(side_move(node(l)));
         }
         if (turn >= 0) continue;  // not a notch facing the band
         const float s = triangle_score(a, d, c);
@@ -485,8 +541,7 @@ void RingBand::build_lower() {
           if (s1 < 0 || !(mpt.x == (a.x + d.x) / 2)) continue;
           lower_[k + 1] = LowerNode{mpt, (P[i] + P[l]) / 2, stair_[i].g, -1};
           has_node[k + 1] = 1;
-          mv.push_back({k + 1, s1, {{{a, mpt, c}, {mpt, d, c}}}, 2,
-                        static_cast<std::int32_t>(j)});
+          mv.push_back({k + 1, s1, {{{a, mpt, c}, {mpt, d, c}}}, 2, static_cast<std::int32_t>(j)});
           lower_moves_[k + 1].push_back(side_move(node(l)));
         }
       }
@@ -502,8 +557,9 @@ void RingBand::build_lower() {
   std::vector<std::int64_t> reflex_x;
   for (std::int64_t x = 0; x < 4 * m_; ++x) {
     const UpperPoint& u = up(x);
-    if (u.vertex >= 0 && u.fan < 0 && orient2d(b_.vertices[b_.edges[b_.prev_edge[u.vertex]].a], u.p,
-                                               b_.vertices[b_.edges[b_.next_edge[u.vertex]].b]) < 0)
+    if (u.vertex >= 0 && u.fan < 0 &&
+        orient2d(b_.vertices[b_.edges[b_.prev_edge[u.vertex]].a], u.p,
+                 b_.vertices[b_.edges[b_.next_edge[u.vertex]].b]) < 0)
       reflex_x.push_back(x);
   }
   for (std::size_t k = 0; k < lower_.size(); ++k) {
@@ -615,7 +671,8 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
           if (keep_back)
-            back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x), -1};
+            back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x),
+                                                   -1};
         }
       }
       if (k == last) continue;
@@ -642,8 +699,8 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
 BandResult RingBand::reconstruct(std::int64_t x0) {
   auto at = [&](std::size_t k, std::int64_t x) { return state(k, x); };
   BandResult r;
-  std::vector<std::int64_t> used_x;           // upper points on the band boundary, reversed
-  std::vector<std::uint32_t> used_nodes;      // lower nodes, reversed
+  std::vector<std::int64_t> used_x;       // upper points on the band boundary, reversed
+  std::vector<std::uint32_t> used_nodes;  // lower nodes, reversed
   std::size_t k = lower_.size() - 1;
   std::int64_t x = x0 + m_;
   used_x.push_back(x);
@@ -661,7 +718,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     } else {
       const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
-      if (mv.notch >= 0) used_nodes.push_back(static_cast<std::uint32_t>(4 * mv.notch));
+      if (mv.notch >= 0) used_nodes.push_back(static_cast<std::uint32_t>(kSlots * mv.notch));
       used_nodes.push_back(static_cast<std::uint32_t>(pk));
     }
     k = pk;
@@ -689,7 +746,8 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     const std::int32_t s = lower_[node].stair;
     if (s < 0) continue;
     if (prev_stair >= 0)
-      boundary.push_back({stair_[static_cast<std::size_t>(s)].p, stair_[static_cast<std::size_t>(prev_stair)].p});
+      boundary.push_back(
+          {stair_[static_cast<std::size_t>(s)].p, stair_[static_cast<std::size_t>(prev_stair)].p});
     const StairVertex& sv = stair_[static_cast<std::size_t>(s)];
     if (sv.optional && static_cast<std::size_t>(s) < stair_.size() - 1)
       r.used_midpoints.push_back({static_cast<std::uint32_t>(sv.owner), sv.owner_side});
@@ -709,8 +767,9 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
   std::unordered_map<std::pair<PointKey, PointKey>, int, PairHash> count;
   count.reserve(r.triangles.size() * 4);
   for (const auto& t : r.triangles) {
-    if (!geometry::nice_triangle(t[0], t[1], t[2]))
-      throw MeshingError("internal: ring band triangle at " + format_point(t[0]) + " is not counter-clockwise and non-obtuse",
+    if (!geometry::nice_triangle(t[0], t[1], t[2], kRightAngles))
+      throw MeshingError("internal: ring band triangle at " + format_point(t[0]) +
+                             " is not counter-clockwise and non-obtuse",
                          t[0]);
     for (int q = 0; q < 3; ++q) {
       int& c = count[{key_of(t[q]), key_of(t[(q + 1) % 3])}];
@@ -731,7 +790,8 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
       std::memcpy(&p.x, &e.first.x, sizeof p.x);
       std::memcpy(&p.y, &e.first.y, sizeof p.y);
       throw MeshingError("ring band of ring " + std::to_string(ring_) +
-                             ": the triangles do not tile the band (an unmatched edge at " + format_point(p) + ")",
+                             ": the triangles do not tile the band (an unmatched edge at " + format_point(p) +
+                             ")",
                          p);
     }
     it->second = 0;
@@ -741,8 +801,8 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
       Point p;
       std::memcpy(&p.x, &e.first.x, sizeof p.x);
       std::memcpy(&p.y, &e.first.y, sizeof p.y);
-      throw MeshingError("ring band of ring " + std::to_string(ring_) + ": a boundary piece at " + format_point(p) +
-                             " is not covered",
+      throw MeshingError("ring band of ring " + std::to_string(ring_) + ": a boundary piece at " +
+                             format_point(p) + " is not covered",
                          p);
     }
 }
@@ -758,7 +818,8 @@ BandResult RingBand::run() {
   std::sort(starts.begin(), starts.end(), [&](std::int64_t a, std::int64_t b) {
     return std::fabs(up_pos(a) - lower_[0].pos) < std::fabs(up_pos(b) - lower_[0].pos);
   });
-  if (starts.size() > static_cast<std::size_t>(opt_.starts)) starts.resize(static_cast<std::size_t>(opt_.starts));
+  if (starts.size() > static_cast<std::size_t>(opt_.starts))
+    starts.resize(static_cast<std::size_t>(opt_.starts));
   float best = kUnreached;
   std::int64_t best_x = -1;
   for (std::int64_t x0 : starts) {
@@ -776,9 +837,10 @@ BandResult RingBand::run() {
     for (std::size_t k = 0; k < lower_.size(); ++k)
       for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x)
         if (value_[static_cast<std::size_t>(state(k, x))] >= 0) far = k;
-    const Point p = lower_[std::min((far / 4 + 1) * 4, lower_.size() - 1)].p;
+    const Point p = lower_[std::min((far / kSlots + 1) * kSlots, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
-                           " past the staircase point " + format_point(lower_[far].p) + " (next " + format_point(p) + ")",
+                           " past the staircase point " + format_point(lower_[far].p) + " (next " +
+                           format_point(p) + ")",
                        lower_[far].p);
   }
   solve(best_x, true);
