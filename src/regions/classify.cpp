@@ -1,15 +1,15 @@
 #include "regions/classify.hpp"
 
-#include "geometry/point_key.hpp"
-#include "geometry/predicates.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <unordered_map>
+
+#include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -65,7 +65,8 @@ class Classifier {
   }
   int side_away_from_boundary(std::uint32_t c) const;
   void stair_edges(std::vector<StairEdge>& out);
-  std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges, std::vector<Point>& pinches);
+  std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
+                                               std::vector<Point>& pinches);
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
   bool match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
              std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split);
@@ -121,7 +122,20 @@ void Classifier::classify_leaves() {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
       for (std::uint32_t v : ft_.vertices_near(c)) {
-        if (!reflex_[v]) continue;
+        if (!reflex_[v]) {
+          // A convex vertex with a slanted edge: the band program needs
+          // room around it (a staircase corner close to the vertex, in its
+          // normal cone, sees both edges only at obtuse angles).
+          const Point& p = b.vertices[v];
+          const Point& u = b.vertices[b.edges[b.prev_edge[v]].a];
+          const Point& w = b.vertices[b.edges[b.next_edge[v]].b];
+          const bool slanted = (u.x != p.x && u.y != p.y) || (w.x != p.x && w.y != p.y);
+          if (!slanted) continue;
+          const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+          const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+          if (std::hypot(dx, dy) < opt_.convex_clearance * g) in = false;
+          continue;
+        }
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
@@ -164,8 +178,7 @@ void Classifier::stair_edges(std::vector<StairEdge>& out) {
         if (!interior_[nb_[0]]) out.push_back(StairEdge{a, m, false, {}, c, s, nb_[0]});
         if (!interior_[nb_[1]]) out.push_back(StairEdge{m, b, false, {}, c, s, nb_[1]});
       } else {
-        throw MeshingError("internal: interior cell on the root boundary or unbalanced tree",
-                           qt_.centre(k));
+        throw MeshingError("internal: interior cell on the root boundary or unbalanced tree", qt_.centre(k));
       }
     }
   }
@@ -200,7 +213,8 @@ std::vector<std::vector<std::uint32_t>> Classifier::link(const std::vector<Stair
   return loops;
 }
 
-void Classifier::remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops) {
+void Classifier::remove_pinches(std::vector<StairEdge>& edges,
+                                std::vector<std::vector<std::uint32_t>>& loops) {
   // Pinches: two interior cells meeting at a corner with band on both other
   // sides. Demote the one with less clearance until none is left.
   for (int pass = 0;; ++pass) {
@@ -229,8 +243,9 @@ void Classifier::remove_pinches(std::vector<StairEdge>& edges, std::vector<std::
 // Matches rings to staircases through the band components. Returns true when
 // every ring has exactly one; otherwise demotes interior islands (returns
 // false with to_split empty) or lists the band leaves to split.
-bool Classifier::match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
-                       std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split) {
+bool Classifier::match(const std::vector<StairEdge>& edges,
+                       const std::vector<std::vector<std::uint32_t>>& loops, std::vector<int>& ring_loop,
+                       std::vector<std::uint32_t>& to_split) {
   const auto& boundary = ft_.boundary();
   to_split.clear();
   UnionFind uf(qt_.cells().size());
@@ -337,6 +352,42 @@ Classification Classifier::run() {
       }
       if (split_all(coarse)) continue;
     }
+    // Near slanted edges the staircase must not step away from the ring
+    // where the cell size changes: a band leaf that does not touch the
+    // boundary, lies at least half the clearance away from it, and has a
+    // finer interior leaf beside it is a "tooth" (the staircase climbs a
+    // wall of small cells to get around it, and the band behind it is up to
+    // three small cells deep, with no ring point in front of the wall).
+    // Split it. Only interior neighbours count: splitting beside finer band
+    // leaves spreads the smallest size along the whole band (80 times the
+    // triangles on a thin crack). Rectilinear rings (rect_band) keep their
+    // tree: only leaves near a slanted edge are split.
+    {
+      std::vector<std::uint32_t> teeth;
+      const auto& bd = ft_.boundary();
+      for (std::uint32_t c : leaves_) {
+        if (interior_[c] || !in_domain(c)) continue;
+        bool slanted = false;
+        for (std::uint32_t e : ft_.edges_near(c)) {
+          const Point& a = bd.vertices[bd.edges[e].a];
+          const Point& b = bd.vertices[bd.edges[e].b];
+          if (a.x != b.x && a.y != b.y) slanted = true;
+        }
+        if (!slanted) continue;
+        const double g = qt_.size(qt_.cells()[c].key);
+        const double d = ft_.distance_to_boundary(c);
+        if (d <= 0 || d < 0.5 * opt_.alpha * g) continue;
+        const std::uint32_t level = qt_.cells()[c].key.level;
+        bool finer_interior = false;
+        for (int s = 0; s < 4 && !finer_interior; ++s) {
+          qt_.side_neighbours(c, s, nb_);
+          for (std::uint32_t nbr : nb_)
+            if (interior_[nbr] && qt_.cells()[nbr].key.level > level) finer_interior = true;
+        }
+        if (finer_interior) teeth.push_back(c);
+      }
+      if (split_all(teeth)) continue;
+    }
     // Beside a reflex or straight vertex, the vertex region takes the side
     // midpoints of the staircase cells (rect_band.hpp; without them its
     // worst angle drops from 26.4 to 20 degrees in the census): interior
@@ -351,7 +402,8 @@ Classification Classifier::run() {
         for (int s = 0; s < 4 && band_size == 0; ++s) {
           qt_.side_neighbours(c, s, nb_);
           for (std::uint32_t nbr : nb_)
-            if (!interior_[nbr] && qt_.cells()[nbr].key.level > level) band_size = qt_.size(qt_.cells()[nbr].key);
+            if (!interior_[nbr] && qt_.cells()[nbr].key.level > level)
+              band_size = qt_.size(qt_.cells()[nbr].key);
         }
         if (band_size == 0) continue;
         const Point lo = qt_.lower_left(qt_.cells()[c].key);

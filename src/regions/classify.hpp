@@ -8,10 +8,10 @@
 // region between the ring and its staircase, triangulated by regions/rect_band.
 #pragma once
 
-#include "quadtree/refine.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "quadtree/refine.hpp"
 
 namespace nicemesh::regions {
 
@@ -20,10 +20,10 @@ namespace nicemesh::regions {
 struct StairVertex {
   Point p;
   bool optional = false;
-  std::int64_t owner = -1;   // for optional midpoints: the interior leaf
-  int owner_side = -1;       // and its side
-  std::uint32_t cell = 0;       // the interior leaf the vertex belongs to (for feature lookups)
-  double g = 0;              // size of the interior cell the vertex belongs to
+  std::int64_t owner = -1;  // for optional midpoints: the interior leaf
+  int owner_side = -1;      // and its side
+  std::uint32_t cell = 0;   // the interior leaf the vertex belongs to (for feature lookups)
+  double g = 0;             // size of the interior cell the vertex belongs to
 };
 
 // A closed staircase, with the interior cells on its left: ring direction.
@@ -32,7 +32,7 @@ struct Staircase {
 };
 
 struct Classification {
-  std::vector<std::uint8_t> interior;   // per cell index
+  std::vector<std::uint8_t> interior;  // per cell index
   std::vector<std::uint32_t> leaves;
   // One staircase per ring (index = ring). Filled by classify().
   std::vector<Staircase> stairs;
@@ -43,6 +43,13 @@ struct ClassifyOptions {
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
+  // Clearance from convex vertices with a slanted edge, in cell sides: a
+  // staircase corner close to such a vertex, inside its normal cone, sees
+  // both edges only at obtuse angles (no band triangulation exists there).
+  // Measured on the 40 moderate property domains: 0 and 0.5 mesh 2, 1.0
+  // meshes 3, 1.5 none (the band gets too thick). Rectilinear vertices are
+  // exempt.
+  double convex_clearance = 1.0;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a
