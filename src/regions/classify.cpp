@@ -79,6 +79,7 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint8_t> reflex_;
+  std::vector<std::uint8_t> tooth_child_;
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
 };
@@ -354,14 +355,17 @@ Classification Classifier::run() {
     }
     // Near slanted edges the staircase must not step away from the ring
     // where the cell size changes: a band leaf that does not touch the
-    // boundary, lies at least half the clearance away from it, and has a
-    // finer interior leaf beside it is a "tooth" (the staircase climbs a
-    // wall of small cells to get around it, and the band behind it is up to
-    // three small cells deep, with no ring point in front of the wall).
-    // Split it. Only interior neighbours count: splitting beside finer band
-    // leaves spreads the smallest size along the whole band (80 times the
-    // triangles on a thin crack). Rectilinear rings (rect_band) keep their
-    // tree: only leaves near a slanted edge are split.
+    // boundary, has a finer interior leaf beside it, and has a child far
+    // enough from the boundary to be interior at its size is a "tooth"
+    // (CONSTRUCTIONS.md section 1): the staircase climbs a wall of small
+    // cells around it, and the band behind it is two or three small cells
+    // deep with no ring point in front of the wall. Split it. One
+    // generation only: a finer neighbour that is itself a tooth's child
+    // does not count, or the small size crawls along the whole edge, one
+    // cell per round (square_with_crack.txt's thin slit gives every band
+    // cell along it an interior-able child; the classifier gave up after
+    // 400 rounds). Rectilinear rings (rect_band) keep their tree: only
+    // leaves near a slanted edge split.
     {
       std::vector<std::uint32_t> teeth;
       const auto& bd = ft_.boundary();
@@ -376,17 +380,44 @@ Classification Classifier::run() {
         if (!slanted) continue;
         const double g = qt_.size(qt_.cells()[c].key);
         const double d = ft_.distance_to_boundary(c);
-        if (d <= 0 || d < 0.5 * opt_.alpha * g) continue;
+        if (d <= 0) continue;
+        // Only where splitting helps: some child is far enough from the
+        // boundary to be interior at its own size.
+        const Point lo = qt_.lower_left(qt_.cells()[c].key);
+        bool child_interior = false;
+        for (int q = 0; q < 4 && !child_interior; ++q) {
+          const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
+          const Point chi{clo.x + g / 2, clo.y + g / 2};
+          double best = std::numeric_limits<double>::infinity();
+          for (std::uint32_t e : ft_.edges_near(c))
+            best = std::min(best, detail::squared_distance_segment_box(bd.vertices[bd.edges[e].a],
+                                                                       bd.vertices[bd.edges[e].b], clo, chi));
+          const double need = opt_.alpha * g / 2;
+          if (best >= need * need) child_interior = true;
+        }
+        if (!child_interior) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
         bool finer_interior = false;
         for (int s = 0; s < 4 && !finer_interior; ++s) {
           qt_.side_neighbours(c, s, nb_);
           for (std::uint32_t nbr : nb_)
-            if (interior_[nbr] && qt_.cells()[nbr].key.level > level) finer_interior = true;
+            if (interior_[nbr] && qt_.cells()[nbr].key.level > level &&
+                !(nbr < tooth_child_.size() && tooth_child_[nbr]))
+              finer_interior = true;
         }
         if (finer_interior) teeth.push_back(c);
       }
-      if (split_all(teeth)) continue;
+      if (split_all(teeth)) {
+        for (std::uint32_t c : teeth) {
+          if (qt_.is_leaf(c)) continue;
+          for (int q = 0; q < 4; ++q) {
+            const std::uint32_t ch = qt_.child(c, q);
+            if (tooth_child_.size() <= ch) tooth_child_.resize(ch + 1, 0);
+            tooth_child_[ch] = 1;
+          }
+        }
+        continue;
+      }
     }
     // Beside a reflex or straight vertex, the vertex region takes the side
     // midpoints of the staircase cells (rect_band.hpp; without them its

@@ -29,9 +29,13 @@ constexpr float kStartScore = 1e9f;
 // Tents at convex staircase corners, at these fractions of the sides.
 constexpr int kTentScales = 3;
 constexpr double kTentScale[kTentScales] = {1.0, 0.75, 0.5};
-// Lower nodes per staircase vertex: the vertex, a split-ear midpoint, and
-// two points per tent scale.
-constexpr std::size_t kSlots = 2 + 2 * kTentScales;
+// Pockets (a U-shaped bay of the staircase) up to this many squares wide.
+constexpr int kPocketWidth = 6;
+// Lower nodes per staircase vertex: the vertex, a split-ear midpoint, two
+// points per tent scale, and the inner points of a pocket's bridge.
+constexpr std::size_t kTentSlot = 2;
+constexpr std::size_t kBridgeSlot = kTentSlot + 2 * kTentScales;
+constexpr std::size_t kSlots = kBridgeSlot + (kPocketWidth - 1);
 
 using geometry::format_point;
 
@@ -72,7 +76,9 @@ struct LowerMove {
   float extra = kStartScore;  // smallest angle of the fixed triangles
   std::array<std::array<Point, 3>, 3> fixed{};
   int fixed_count = 0;
-  std::int32_t notch = -1;  // the staircase corner cut off (still on the band boundary)
+  std::int32_t notch = -1;      // the staircase corner cut off (still on the band boundary)
+  std::int32_t notch_end = -1;  // a pocket: staircase vertices notch..notch_end stay on the boundary
+  std::int32_t fill = -1;       // a pocket: index of its fill triangles in RingBand::fills_
 };
 
 LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
@@ -120,6 +126,8 @@ class RingBand {
   void add_ring_points(std::size_t k, double theta);
   void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c);
   void build_lower();
+  // A pocket at staircase vertex i (see the definition).
+  void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
@@ -157,6 +165,7 @@ class RingBand {
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
   std::vector<LowerNode> lower_;
   std::vector<std::vector<LowerMove>> lower_moves_;
+  std::vector<std::vector<std::array<Point, 3>>> fills_;
   std::vector<std::int64_t> lo_, hi_, base_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
   std::vector<float> value_;
@@ -523,7 +532,7 @@ void RingBand::build_lower() {
               std::min({triangle_score(a, p1, c), triangle_score(c, p1, p2), triangle_score(c, p2, d)});
           if (sc < 0) continue;
           tent_done[ts] = true;
-          const std::uint32_t t1 = k + 2 + 2 * static_cast<std::uint32_t>(ts), t2 = t1 + 1;
+          const std::uint32_t t1 = k + kTentSlot + 2 * static_cast<std::uint32_t>(ts), t2 = t1 + 1;
           lower_[t1] = LowerNode{p1, P[i] + (P[j] - P[i]) * (1 - 0.25 * f), stair_[i].g, -1};
           lower_[t2] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25 * f, stair_[i].g, -1};
           has_node[t1] = has_node[t2] = 1;
@@ -547,6 +556,8 @@ void RingBand::build_lower() {
       }
     }
   }
+  fills_.clear();
+  for (std::size_t i = 0; i < n; ++i) add_pocket(i, P, has_node);
   // Windows of upper points per node, and the reflex ring vertices nearby.
   lo_.assign(lower_.size(), 0);
   hi_.assign(lower_.size(), -1);
@@ -577,6 +588,130 @@ void RingBand::build_lower() {
         if (std::find(reflex_near_[k].begin(), reflex_near_[k].end(), v) == reflex_near_[k].end())
           reflex_near_[k].push_back(v);
       }
+  }
+}
+
+// A pocket: from staircase vertex i the staircase runs down a wall, turns
+// into the band twice (two notches) and climbs an equally tall wall to
+// vertex l, a U-shaped bay of w x h with h and w multiples of a square side
+// s (h <= 2 s, w <= kPocketWidth s) and every staircase vertex between on
+// the s/2 lattice. Such bays are where a coarse band cell sits between finer
+// interior cells (the teeth of CONSTRUCTIONS.md section 1); their walls face
+// each other, with the ring beyond the bay's mouth, so no triangle on a wall
+// reaches the ring without an obtuse angle. The move bridges the mouth
+// (i -> bridge points -> l, the squares' top sides) and fills the bay with
+// the squares fanned from their centres: right triangles of 45 degrees, or
+// 26.6 and 63.4 at a square side whose midpoint is a staircase vertex. The
+// bridge points must keep 0.3 s from the ring, inside the domain.
+void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
+  const std::size_t n = stair_.size() - 1;
+  // Runs of collinear staircase sides from i: wall, bottom, wall.
+  auto run_end = [&](std::size_t from) {
+    std::size_t j = from + 1;
+    if (j > n) return from;
+    while (j + 1 <= n && orient2d(stair_[from].p, stair_[j].p, stair_[j + 1].p) == 0 &&
+           geometry::dot_sign(stair_[j].p, stair_[from].p, stair_[j + 1].p) < 0)
+      ++j;
+    return j;
+  };
+  const std::size_t c1 = run_end(i);
+  if (c1 == i || c1 >= n) return;
+  const std::size_t c2 = run_end(c1);
+  if (c2 == c1 || c2 >= n) return;
+  if (orient2d(stair_[i].p, stair_[c1].p, stair_[c2].p) >= 0) return;  // notches turn right
+  if (orient2d(stair_[c1].p, stair_[c2].p, stair_[c2 + 1].p) >= 0) return;
+  const Point A = stair_[i].p, C1 = stair_[c1].p, C2 = stair_[c2].p;
+  if (!(A.x == C1.x || A.y == C1.y) || !(C1.x == C2.x || C1.y == C2.y)) return;
+  const double h = dist(A, C1), w = dist(C1, C2);
+  // The second wall, up to the height of i.
+  const Point up{(A.x - C1.x) / h, (A.y - C1.y) / h}, along{(C2.x - C1.x) / w, (C2.y - C1.y) / w};
+  const Point L{C2.x + (A.x - C1.x), C2.y + (A.y - C1.y)};
+  std::size_t l = c2 + 1;
+  while (l <= n && !(stair_[l].p == L)) {
+    if (orient2d(C2, L, stair_[l].p) != 0) return;
+    ++l;
+  }
+  if (l > n) return;
+  for (const double sq : {h, h / 2}) {
+    const double cols = w / sq;
+    const int nc = static_cast<int>(std::lround(cols)), nr = static_cast<int>(std::lround(h / sq));
+    if (std::fabs(cols - nc) > 1e-9 || nc < 1 || nc > kPocketWidth) continue;
+    // Every staircase vertex between i and l on the s/2 lattice.
+    std::unordered_map<PointKey, int, geometry::PointKeyHash> on_chain;
+    bool lattice = true;
+    for (std::size_t j = i; j <= l && lattice; ++j) {
+      const Point& q = stair_[j].p;
+      const double a = ((q.x - C1.x) * along.x + (q.y - C1.y) * along.y) / (sq / 2);
+      const double b = ((q.x - C1.x) * up.x + (q.y - C1.y) * up.y) / (sq / 2);
+      if (std::fabs(a - std::round(a)) > 1e-9 || std::fabs(b - std::round(b)) > 1e-9) lattice = false;
+      on_chain[key_of(q)] = 1;
+    }
+    if (!lattice) continue;
+    auto at = [&](double a, double b) {  // lattice point, in squares from C1
+      return Point{C1.x + sq * (a * along.x + b * up.x), C1.y + sq * (a * along.y + b * up.y)};
+    };
+    // Bridge points: inside, away from the ring.
+    bool clear = true;
+    for (int a = 1; a < nc && clear; ++a) {
+      const Point q = at(a, nr);
+      const Foot ft = nearest_on_ring(q, nullptr);
+      const auto& ed = b_.edges[ring_edges_[ft.k]];
+      if (!(ft.d >= 0.3 * sq && orient2d(b_.vertices[ed.a], b_.vertices[ed.b], q) > 0)) clear = false;
+    }
+    if (!clear) continue;
+    // The squares, fanned from their centres (counter-clockwise corners).
+    const bool ccw = orient2d(C1, at(1, 0), at(0, 1)) > 0;
+    std::vector<std::array<Point, 3>> tri;
+    float score = kStartScore;
+    for (int a = 0; a < nc; ++a)
+      for (int b = 0; b < nr; ++b) {
+        const Point o = at(a + 0.5, b + 0.5);
+        std::vector<Point> ring{at(a, b)};
+        const double cx[4][2] = {{a + 0.5, static_cast<double>(b)},
+                                 {a + 1.0, b + 0.5},
+                                 {a + 0.5, b + 1.0},
+                                 {static_cast<double>(a), b + 0.5}};
+        const double kx[4][2] = {{a + 1.0, static_cast<double>(b)},
+                                 {a + 1.0, b + 1.0},
+                                 {static_cast<double>(a), b + 1.0},
+                                 {static_cast<double>(a), static_cast<double>(b)}};
+        for (int sd = 0; sd < 4; ++sd) {
+          const Point mid = at(cx[sd][0], cx[sd][1]);
+          if (on_chain.count(key_of(mid))) ring.push_back(mid);
+          if (sd < 3) ring.push_back(at(kx[sd][0], kx[sd][1]));
+        }
+        if (!ccw) std::reverse(ring.begin(), ring.end());
+        for (std::size_t q = 0; q < ring.size(); ++q) {
+          const std::array<Point, 3> t{ring[q], ring[(q + 1) % ring.size()], o};
+          score = std::min(score, triangle_score(t[0], t[1], t[2]));
+          tri.push_back(t);
+        }
+      }
+    if (score < 0) continue;
+    // Nodes and moves: i -> bridge points -> l.
+    const std::uint32_t k = static_cast<std::uint32_t>(kSlots * i);
+    std::uint32_t prev = k;
+    LowerMove first{0, score};
+    first.notch = static_cast<std::int32_t>(i + 1);
+    first.notch_end = static_cast<std::int32_t>(l - 1);
+    first.fill = static_cast<std::int32_t>(fills_.size());
+    fills_.push_back(std::move(tri));
+    for (int a = 1; a <= nc; ++a) {
+      std::uint32_t to = static_cast<std::uint32_t>(kSlots * l);
+      if (a < nc) {
+        to = k + static_cast<std::uint32_t>(kBridgeSlot) + static_cast<std::uint32_t>(a - 1);
+        lower_[to] = LowerNode{at(a, nr), P[i] + (P[l] - P[i]) * a / nc, stair_[i].g, -1};
+        has_node[to] = 1;
+      }
+      if (a == 1) {
+        first.to = to;
+        lower_moves_[k].push_back(first);
+      } else {
+        lower_moves_[prev].push_back(side_move(to));
+      }
+      prev = to;
+    }
+    return;
   }
 }
 
@@ -637,6 +772,10 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   if (out) {
     out->push_back({a, U, c});
     out->insert(out->end(), mv.fixed.begin(), mv.fixed.begin() + mv.fixed_count);
+    if (mv.fill >= 0) {
+      const auto& f = fills_[static_cast<std::size_t>(mv.fill)];
+      out->insert(out->end(), f.begin(), f.end());
+    }
   }
   return s;
 }
@@ -718,7 +857,8 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     } else {
       const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
-      if (mv.notch >= 0) used_nodes.push_back(static_cast<std::uint32_t>(kSlots * mv.notch));
+      for (std::int32_t q = std::max(mv.notch, mv.notch_end); q >= mv.notch && mv.notch >= 0; --q)
+        used_nodes.push_back(static_cast<std::uint32_t>(kSlots * static_cast<std::size_t>(q)));
       used_nodes.push_back(static_cast<std::uint32_t>(pk));
     }
     k = pk;
