@@ -123,20 +123,7 @@ void Classifier::classify_leaves() {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
       for (std::uint32_t v : ft_.vertices_near(c)) {
-        if (!reflex_[v]) {
-          // A convex vertex with a slanted edge: the band program needs
-          // room around it (a staircase corner close to the vertex, in its
-          // normal cone, sees both edges only at obtuse angles).
-          const Point& p = b.vertices[v];
-          const Point& u = b.vertices[b.edges[b.prev_edge[v]].a];
-          const Point& w = b.vertices[b.edges[b.next_edge[v]].b];
-          const bool slanted = (u.x != p.x && u.y != p.y) || (w.x != p.x && w.y != p.y);
-          if (!slanted) continue;
-          const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
-          const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-          if (std::hypot(dx, dy) < opt_.convex_clearance * g) in = false;
-          continue;
-        }
+        if (!reflex_[v]) continue;
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});

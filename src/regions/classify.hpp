@@ -43,13 +43,6 @@ struct ClassifyOptions {
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
-  // Clearance from convex vertices with a slanted edge, in cell sides: a
-  // staircase corner close to such a vertex, inside its normal cone, sees
-  // both edges only at obtuse angles (no band triangulation exists there).
-  // Measured on the 40 moderate property domains: 0 and 0.5 mesh 2, 1.0
-  // meshes 3, 1.5 none (the band gets too thick). Rectilinear vertices are
-  // exempt.
-  double convex_clearance = 1.0;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a
