@@ -12,6 +12,7 @@
 //   NICEMESH_PROPERTY_COUNT, NICEMESH_PROPERTY_SEED   the long run:
 //     NICEMESH_PROPERTY_COUNT=10000 NICEMESH_PROPERTY_SEED=1000
 //       build/nicemesh_tests --gtest_also_run_disabled_tests --gtest_filter='*GeneralProperty10k*'
+//   NICEMESH_PROPERTY_FAMILY=moderate (say) restricts the long run to one family
 // Every bad mesh (and, in strict mode, every refusal) is written to
 // <build>/general-property-failures/<family>-<seed>-<transform>.json
 // (earcut-style rings); reproduce with `build/nicemesh mesh <that file>`.
@@ -397,7 +398,13 @@ TEST(GeneralPropertySuite, AllFamilies) {
 TEST(DISABLED_GeneralProperty10k, RunMany) {
   const std::uint64_t count = env_u64("NICEMESH_PROPERTY_COUNT", 10000);
   const std::uint64_t seed0 = env_u64("NICEMESH_PROPERTY_SEED", 1000);
-  const auto& families = gen::all_families();
+  std::vector<Family> families = gen::all_families();
+  if (const char* only = std::getenv("NICEMESH_PROPERTY_FAMILY")) {
+    families.erase(std::remove_if(families.begin(), families.end(),
+                                  [&](Family f) { return gen::family_name(f) != std::string(only); }),
+                   families.end());
+    ASSERT_FALSE(families.empty()) << "NICEMESH_PROPERTY_FAMILY=" << only << " names no family";
+  }
   std::vector<Case> cases;
   for (std::uint64_t i = 0; i < count; ++i)
     cases.push_back({families[i % families.size()], seed0 + i / families.size()});
