@@ -54,6 +54,14 @@ class Classifier {
     return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
   }
   void classify_leaves();
+  // Does a slanted edge end at vertex v?
+  bool slanted_vertex(std::uint32_t v) const {
+    const auto& b = ft_.boundary();
+    const Point& p = b.vertices[v];
+    const Point& u = b.vertices[b.edges[b.prev_edge[v]].a];
+    const Point& w = b.vertices[b.edges[b.next_edge[v]].b];
+    return (u.x != p.x && u.y != p.y) || (w.x != p.x && w.y != p.y);
+  }
   // Splits the leaves among `cells` and restores the refinement rules;
   // false if there were none.
   bool split_all(const std::vector<std::uint32_t>& cells) {
@@ -127,7 +135,9 @@ void Classifier::classify_leaves() {
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-        if (std::hypot(dx, dy) < opt_.reflex_clearance * g) in = false;
+        if (std::hypot(dx, dy) <
+            (slanted_vertex(v) ? opt_.slanted_reflex_clearance : opt_.reflex_clearance) * g)
+          in = false;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
         // on the lines the two edge bands already use (no interior corner

@@ -43,6 +43,11 @@ struct ClassifyOptions {
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
+  // The same at reflex vertices with a slanted edge (ring_band's fans need
+  // more room than rect_band's vertex regions): on 200 moderate property
+  // domains (seeds 1000-1199) 0.5 meshes 17, 0.75 meshes 22, 1.0 20 and
+  // 1.25 19.
+  double slanted_reflex_clearance = 0.75;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a
