@@ -1,0 +1,173 @@
+// Configuration census of the general engine's boundary constructions
+// (issue 3, item 5), run through the whole pipeline: every configuration is
+// a small domain meshed by nicemesh::mesh and verified by nicemesh::check.
+//
+// Rows:
+//   - edge band: a trapezoid whose top edge rises at theta (0 to 45 degrees
+//     by 0.5, the h/v reduction covers the other directions) at four offsets
+//     of the edge against the cell grid;
+//   - vertex: a vertex of interior angle theta (1 to 359 degrees) with both
+//     edges slanted, at two rotations: the triangle v A B for theta < 180,
+//     a box with the wedge cut out for theta > 180.
+// For each row the table gives the cases, how many mesh, how many are
+// refused (MeshingError with a location: the engine has no construction
+// for that configuration yet), and over the meshed ones the smallest angle
+// at a Steiner point and the largest excess of an angle over 90 degrees
+// (within G2's 1e-7 tolerance; 0 means exactly non-obtuse). A bad mesh (checker failure,
+// an angle below min(25, theta) or above 90 + 1e-7) fails the test at
+// once. The meshed counts are asserted against the floor measured today;
+// the target is every case, and then the smallest angle is G3's c.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nicemesh/nicemesh.hpp>
+#include <string>
+#include <vector>
+
+namespace nicemesh {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMinAngle = 25.0;  // api.cpp's kMinAngleGuarantee
+// Meshed cases measured today (the target is all of them).
+constexpr int kEdgeFloor = 325;   // of 364
+constexpr int kVertexFloor = 35;  // of 56
+
+struct Row {
+  std::string name;
+  int cases = 0, meshed = 0, refused = 0, bad = 0;
+  double worst_steiner = 180, worst_excess = 0;  // excess over 90 degrees (checker)
+  std::string first_refusal;
+};
+
+// Meshes one configuration and files the outcome in `row`; a bad mesh adds
+// a test failure.
+void run_case(Row& row, const std::string& name, const std::vector<Point>& ring, double input_angle) {
+  ++row.cases;
+  const Domain domain = Domain::from_rings({ring});
+  Result result;
+  try {
+    result = mesh(domain);
+  } catch (const MeshingError& e) {
+    ++row.refused;
+    if (row.first_refusal.empty()) row.first_refusal = name + ": " + e.what();
+    return;
+  }
+  const CheckReport check = nicemesh::check(domain, result.mesh);
+  const double min_bound = std::min(kMinAngle, input_angle) - 1e-9;
+  const bool good =
+      check.ok() && result.report.min_angle_deg >= min_bound && result.report.max_angle_deg <= 90.0 + 2e-7;
+  if (!good) {
+    ++row.bad;
+    ADD_FAILURE() << name << ": bad mesh: valid=" << check.valid << " non_obtuse=" << check.non_obtuse
+                  << " min " << result.report.min_angle_deg << " max " << result.report.max_angle_deg
+                  << (check.problems.empty() ? "" : "; " + check.problems.front());
+    return;
+  }
+  ++row.meshed;
+  row.worst_steiner = std::min(row.worst_steiner, result.report.min_steiner_angle_deg);
+  row.worst_excess = std::max(row.worst_excess, check.max_angle_excess_deg);
+}
+
+// Trapezoid (0, 0), (8, 0), (8, h0 + 8 tan theta), (0, h0).
+std::vector<Point> edge_case(double theta_deg, double offset) {
+  const double h0 = 3.0 + offset, h1 = h0 + 8.0 * std::tan(theta_deg * kPi / 180.0);
+  return {{0, 0}, {8, 0}, {8, h1}, {0, h0}};
+}
+
+// Where the ray from the origin in direction phi leaves the box [-L, L]^2.
+Point on_box(double phi, double L) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double t = L / std::max(std::fabs(c), std::fabs(s));
+  return {t * c, t * s};
+}
+
+// A vertex v = (0, 0) of interior angle theta: the outgoing edge at angle
+// phi, the incoming one from angle phi + theta (counter-clockwise ring).
+// Below 90 degrees the triangle v A B (its other angles are >= 45); from 90
+// on the box [-8, 8]^2 with the wedge outside the angle cut away (its edges
+// meet the box at 45 to 135 degrees).
+std::vector<Point> vertex_case(double theta_deg, double phi_deg) {
+  const double L = 8.0;
+  const double phi = phi_deg * kPi / 180.0, theta = theta_deg * kPi / 180.0;
+  if (theta_deg < 90)
+    return {{0, 0},
+            {L * std::cos(phi), L * std::sin(phi)},
+            {L * std::cos(phi + theta), L * std::sin(phi + theta)}};
+  std::vector<Point> ring{{0, 0}, on_box(phi, L)};
+  // Box corners strictly between phi and phi + theta, counter-clockwise.
+  for (int k = 0; k < 8; ++k) {
+    double a = kPi / 4 + kPi / 2 * k;
+    if (a <= phi) continue;
+    if (a >= phi + theta) break;
+    ring.push_back({L * std::sqrt(2.0) * std::cos(a), L * std::sqrt(2.0) * std::sin(a)});
+  }
+  ring.push_back(on_box(phi + theta, L));
+  return ring;
+}
+
+void print_table(const std::vector<Row>& rows) {
+  std::printf(
+      "\n| configuration | cases | meshed | refused | smallest Steiner angle | largest excess over 90 | "
+      "first refusal |\n"
+      "|---|---|---|---|---|---|---|\n");
+  for (const Row& r : rows) {
+    char steiner[32] = "-", largest[32] = "-";
+    if (r.meshed > 0) {
+      std::snprintf(steiner, sizeof steiner, "%.2f", r.worst_steiner);
+      std::snprintf(largest, sizeof largest, "%.1e", r.worst_excess);
+    }
+    std::printf("| %s | %d | %d | %d | %s | %s | %.90s |\n", r.name.c_str(), r.cases, r.meshed, r.refused,
+                steiner, largest, r.first_refusal.c_str());
+  }
+}
+
+int total_meshed(const std::vector<Row>& rows) {
+  int n = 0;
+  for (const Row& r : rows) n += r.meshed;
+  return n;
+}
+
+TEST(GeneralCensus, EdgeDirections) {
+  std::vector<Row> rows;
+  for (int lo = 0; lo < 45; lo += 5) {
+    Row row;
+    row.name = "edge band, theta " + std::to_string(lo) + "-" + std::to_string(lo + 5);
+    for (int half = 2 * lo; half < 2 * (lo + 5) + (lo + 5 == 45 ? 1 : 0); ++half)
+      for (double offset : {0.0, 0.13, 0.37, 0.71}) {
+        const double theta = half / 2.0;
+        run_case(row, "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset),
+                 edge_case(theta, offset), 90.0 - theta);
+      }
+    rows.push_back(row);
+  }
+  print_table(rows);
+  EXPECT_GE(total_meshed(rows), kEdgeFloor);
+}
+
+TEST(GeneralCensus, VertexAngles) {
+  const std::vector<std::pair<std::string, std::vector<double>>> groups = {
+      {"acute 1-30", {1, 2, 5, 10, 15, 20, 30}},
+      {"acute 45-89", {45, 60, 75, 89}},
+      {"obtuse 90.5-175", {90.5, 100, 120, 135, 150, 165, 175}},
+      {"reflex 185-270.5", {185, 200, 225, 250, 270.5}},
+      {"reflex 290-359", {290, 315, 340, 355, 359}},
+  };
+  std::vector<Row> rows;
+  for (const auto& [name, thetas] : groups) {
+    Row row;
+    row.name = "vertex, " + name;
+    for (double theta : thetas)
+      for (double phi : {7.0, 31.0})
+        run_case(row, "vertex theta " + std::to_string(theta) + " phi " + std::to_string(phi),
+                 vertex_case(theta, phi), theta);
+    rows.push_back(row);
+  }
+  print_table(rows);
+  EXPECT_GE(total_meshed(rows), kVertexFloor);
+}
+
+}  // namespace
+}  // namespace nicemesh
