@@ -6,7 +6,7 @@
 //
 // Knobs (environment):
 //   NICEMESH_GENERAL_MIN_OK   how many of the moderate suite's domains must
-//                             mesh (default: the floor measured today, 6)
+//                             mesh (default: the floor measured today, 7)
 //   NICEMESH_GENERAL_STRICT=1 refusals fail the moderate suite, AllFamilies
 //                             and the long run too (default: only bad meshes)
 //   NICEMESH_PROPERTY_COUNT, NICEMESH_PROPERTY_SEED   the long run:
@@ -359,9 +359,9 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
   constexpr std::uint64_t kSeeds = 40;
   std::vector<Case> cases;
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
-  // The default is the floor measured today (6 of 40, see README "Status");
+  // The default is the floor measured today (7 of 40, see README "Status");
   // the target is all of them.
-  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 6);
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 7);
   const auto tally = run_cases(cases, strict(), 20);
   const std::string summary = table(tally);
   std::printf("%s", summary.c_str());

@@ -14,6 +14,15 @@
 namespace nicemesh::regions {
 namespace {
 
+// Teeth split because of a finer interior neighbour that is itself the
+// child of a split tooth of this generation or later do not count (see
+// Classifier::run). Measured on the census (GeneralCensus, 420 cases), 200
+// moderate property domains and square_with_crack.txt: 1 generation meshes
+// 360 / 22 and makes 1,066 triangles on the crack; 3 generations 390 / 26 /
+// 1,120; 6: 390 / 28 / 1,241; 20: 391 / 29 / 1,804 (the crawl along the
+// crack's slit).
+constexpr int kToothGenerations = 3;
+
 using quadtree::CellKey;
 using quadtree::CentreStatus;
 using quadtree::FeatureTree;
@@ -87,7 +96,7 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint8_t> reflex_;
-  std::vector<std::uint8_t> tooth_child_;
+  std::vector<std::uint8_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
 };
@@ -356,15 +365,16 @@ Classification Classifier::run() {
     // enough from the boundary to be interior at its size is a "tooth"
     // (CONSTRUCTIONS.md section 1): the staircase climbs a wall of small
     // cells around it, and the band behind it is two or three small cells
-    // deep with no ring point in front of the wall. Split it. One
-    // generation only: a finer neighbour that is itself a tooth's child
-    // does not count, or the small size crawls along the whole edge, one
-    // cell per round (square_with_crack.txt's thin slit gives every band
-    // cell along it an interior-able child; the classifier gave up after
-    // 400 rounds). Rectilinear rings (rect_band) keep their tree: only
-    // leaves near a slanted edge split.
+    // deep with no ring point in front of the wall. Split it. A few
+    // generations only (kToothGenerations): a finer neighbour that is a
+    // split tooth's child of a later generation does not count, or the small
+    // size crawls along the whole edge, one cell per round
+    // (square_with_crack.txt's thin slit gives every band cell along it an
+    // interior-able child; without a limit the classifier gave up after 400
+    // rounds). Rectilinear rings (rect_band) keep their tree: only leaves
+    // near a slanted edge split.
     {
-      std::vector<std::uint32_t> teeth;
+      std::vector<std::pair<std::uint32_t, int>> teeth;  // cell, generation of its trigger
       const auto& bd = ft_.boundary();
       for (std::uint32_t c : leaves_) {
         if (interior_[c] || !in_domain(c)) continue;
@@ -394,23 +404,24 @@ Classification Classifier::run() {
         }
         if (!child_interior) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
-        bool finer_interior = false;
-        for (int s = 0; s < 4 && !finer_interior; ++s) {
+        int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
+        for (int s = 0; s < 4; ++s) {
           qt_.side_neighbours(c, s, nb_);
           for (std::uint32_t nbr : nb_)
-            if (interior_[nbr] && qt_.cells()[nbr].key.level > level &&
-                !(nbr < tooth_child_.size() && tooth_child_[nbr]))
-              finer_interior = true;
+            if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
+              trigger = std::min(trigger, nbr < tooth_generation_.size() ? int{tooth_generation_[nbr]} : 0);
         }
-        if (finer_interior) teeth.push_back(c);
+        if (trigger < kToothGenerations) teeth.push_back({c, trigger});
       }
-      if (split_all(teeth)) {
-        for (std::uint32_t c : teeth) {
+      std::vector<std::uint32_t> cells;
+      for (const auto& t : teeth) cells.push_back(t.first);
+      if (split_all(cells)) {
+        for (const auto& [c, trigger] : teeth) {
           if (qt_.is_leaf(c)) continue;
           for (int q = 0; q < 4; ++q) {
             const std::uint32_t ch = qt_.child(c, q);
-            if (tooth_child_.size() <= ch) tooth_child_.resize(ch + 1, 0);
-            tooth_child_[ch] = 1;
+            if (tooth_generation_.size() <= ch) tooth_generation_.resize(ch + 1, 0);
+            tooth_generation_[ch] = static_cast<std::uint8_t>(trigger + 1);
           }
         }
         continue;

@@ -33,7 +33,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 25.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them).
 constexpr int kEdgeFloor = 325;   // of 364
-constexpr int kVertexFloor = 35;  // of 56
+constexpr int kVertexFloor = 36;  // of 56
 
 struct Row {
   std::string name;
