@@ -420,7 +420,10 @@ void RingBand::build_upper() {
     vp.pos = start_pos_[k];
     vp.edge = e;
     vp.vertex = static_cast<std::int32_t>(v);
-    vp.cuttable = theta < 90.0;
+    // Acute vertices, and right angles (a rotated right angle is 90 within
+    // a few ulps either way): the cut keeps the angle in one triangle, its
+    // non-obtuseness decided with G2's tolerance like every other triangle.
+    vp.cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     upper_.push_back(vp);
     if (theta > opt_.fan_above) {
       add_ring_points(k, theta);

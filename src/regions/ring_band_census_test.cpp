@@ -169,5 +169,24 @@ TEST(GeneralCensus, VertexAngles) {
   EXPECT_GE(total_meshed(rows), kVertexFloor);
 }
 
+// Squares of side 10 sqrt(2) rotated by alpha (their corners on a circle
+// of radius 10): every right angle rounded either way by a few ulps. They
+// all mesh (regression: below 10 degrees the corners' right angles were
+// split with a 19-24 degree piece until right angles could be cut off whole).
+TEST(GeneralCensus, RotatedSquaresMesh) {
+  Row row;
+  row.name = "rotated squares";
+  for (double alpha : {0.5, 1.0, 3.0, 5.0, 10.0, 20.0, 30.0, 40.0, 44.5}) {
+    std::vector<Point> ring;
+    for (int k = 0; k < 4; ++k) {
+      const double a = (alpha + 90.0 * k) * kPi / 180.0;
+      ring.push_back({10 * std::cos(a), 10 * std::sin(a)});
+    }
+    run_case(row, "square rotated by " + std::to_string(alpha), ring, 90.0);
+  }
+  print_table({row});
+  EXPECT_EQ(row.meshed, row.cases) << row.first_refusal;
+}
+
 }  // namespace
 }  // namespace nicemesh
