@@ -17,10 +17,10 @@ namespace {
 // Teeth split because of a finer interior neighbour that is itself the
 // child of a split tooth of this generation or later do not count (see
 // Classifier::run). Measured on the census (GeneralCensus, 420 cases), 200
-// moderate property domains and square_with_crack.txt: 1 generation meshes
-// 360 / 22 and makes 1,066 triangles on the crack; 3 generations 390 / 26 /
-// 1,120; 6: 390 / 28 / 1,241; 20: 391 / 29 / 1,804 (the crawl along the
-// crack's slit).
+// moderate property domains and square_with_crack.txt's triangles: 1
+// generation 360 / 22 / 1,066; 3 generations 390 / 26 / 1,123; with 6, 390
+// / 28 / 1,241 and with 20, 391 / 29 / 1,804 (the crawl along the crack's
+// slit; these two before later splits inherited the generation).
 constexpr int kToothGenerations = 3;
 
 using quadtree::CellKey;
@@ -63,6 +63,16 @@ class Classifier {
     return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
   }
   void classify_leaves();
+  // The tooth generation of a cell: that of its nearest split-tooth child
+  // ancestor (itself included), so that cells a later balance split out of
+  // a tooth's child keep its generation; 0 if none.
+  int tooth_generation(std::uint32_t c) const {
+    for (std::int64_t a = c; a >= 0; a = qt_.parent(static_cast<std::uint32_t>(a)))
+      if (static_cast<std::size_t>(a) < tooth_generation_.size() &&
+          tooth_generation_[static_cast<std::size_t>(a)] > 0)
+        return tooth_generation_[static_cast<std::size_t>(a)];
+    return 0;
+  }
   // Does a slanted edge end at vertex v?
   bool slanted_vertex(std::uint32_t v) const {
     const auto& b = ft_.boundary();
@@ -409,7 +419,7 @@ Classification Classifier::run() {
           qt_.side_neighbours(c, s, nb_);
           for (std::uint32_t nbr : nb_)
             if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
-              trigger = std::min(trigger, nbr < tooth_generation_.size() ? int{tooth_generation_[nbr]} : 0);
+              trigger = std::min(trigger, tooth_generation(nbr));
         }
         if (trigger < kToothGenerations) teeth.push_back({c, trigger});
       }
