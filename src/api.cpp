@@ -3,7 +3,12 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees.
+#include <chrono>
+#include <cmath>
+#include <limits>
 #include <nicemesh/nicemesh.hpp>
+#include <unordered_map>
+#include <vector>
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
@@ -13,15 +18,9 @@
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "quadtree/refine.hpp"
+#include "regions/classify.hpp"
 #include "regions/rect_band.hpp"
 #include "regions/ring_band.hpp"
-#include "regions/classify.hpp"
-
-#include <chrono>
-#include <cmath>
-#include <limits>
-#include <unordered_map>
-#include <vector>
 
 namespace nicemesh {
 namespace {
@@ -32,7 +31,8 @@ constexpr double kMinAngleGuarantee = 25.0;
 
 class StageClock {
  public:
-  explicit StageClock(QualityReport& r, bool on) : report_(r), on_(on), t0_(std::chrono::steady_clock::now()) {}
+  explicit StageClock(QualityReport& r, bool on)
+      : report_(r), on_(on), t0_(std::chrono::steady_clock::now()) {}
   void lap(const char* stage) {
     const auto t = std::chrono::steady_clock::now();
     if (on_) report_.stage_seconds.push_back({stage, std::chrono::duration<double>(t - t0_).count()});
@@ -52,11 +52,8 @@ using geometry::format_point;
 // (ring_band.hpp).
 std::vector<bool> rectilinear_rings(const detail::Boundary& b) {
   std::vector<bool> rect(b.num_rings, true);
-  for (const auto& e : b.edges) {
-    const Point& p = b.vertices[e.a];
-    const Point& q = b.vertices[e.b];
-    if (p.x != q.x && p.y != q.y) rect[e.ring] = false;
-  }
+  for (std::uint32_t e = 0; e < b.edges.size(); ++e)
+    if (b.slanted(e)) rect[b.edges[e].ring] = false;
   return rect;
 }
 
@@ -79,9 +76,9 @@ void check_size(const Mesh& m, const Options& o) {
     const double e = std::max({std::hypot(b.x - a.x, b.y - a.y), std::hypot(c.x - b.x, c.y - b.y),
                                std::hypot(a.x - c.x, a.y - c.y)});
     if ((o.max_area > 0 && area > o.max_area) || (o.max_size > 0 && e > o.max_size))
-      throw MeshingError("internal: triangle " + std::to_string(t) + " at " + format_point(a) +
-                             " exceeds the size bound",
-                         a);
+      throw MeshingError(
+          "internal: triangle " + std::to_string(t) + " at " + format_point(a) + " exceeds the size bound",
+          a);
   }
 }
 

@@ -2,28 +2,28 @@
 // neighbours and directed edges with the domain on their left.
 #pragma once
 
-#include "domain/valid_domain.hpp"
-
 #include <algorithm>
 #include <cstdint>
 #include <vector>
+
+#include "domain/valid_domain.hpp"
 
 namespace nicemesh::detail {
 
 struct RingEdge {
   std::uint32_t a = 0, b = 0;  // vertex indices, domain on the left of a->b
   std::uint32_t ring = 0;
-  std::uint32_t segment = 0;   // ValidDomain::segments index
+  std::uint32_t segment = 0;  // ValidDomain::segments index
 };
 
 struct Boundary {
-  std::vector<Point> vertices;            // = ValidDomain::points
+  std::vector<Point> vertices;  // = ValidDomain::points
   std::vector<RingEdge> edges;
-  std::vector<std::uint32_t> prev_edge;   // per vertex: edge ending at it
-  std::vector<std::uint32_t> next_edge;   // per vertex: edge starting at it
+  std::vector<std::uint32_t> prev_edge;  // per vertex: edge ending at it
+  std::vector<std::uint32_t> next_edge;  // per vertex: edge starting at it
   std::vector<std::uint32_t> ring_of_vertex;
   std::uint32_t num_rings = 0;
-  Point lo{}, hi{};                       // bounding box
+  Point lo{}, hi{};  // bounding box
 
   explicit Boundary(const ValidDomain& d);
   // Interior angle of the domain at vertex v, degrees in (0, 360): from the
@@ -31,6 +31,15 @@ struct Boundary {
   // straight and reflex (> 180) are decided exactly; the value is floating
   // point.
   double interior_angle_deg(std::uint32_t v) const;
+  // Is edge e neither horizontal nor vertical? (The general engine's edges;
+  // rings without any are meshed by rect_band.)
+  bool slanted(std::uint32_t e) const {
+    const Point& p = vertices[edges[e].a];
+    const Point& q = vertices[edges[e].b];
+    return p.x != q.x && p.y != q.y;
+  }
+  // Does a slanted edge end at vertex v?
+  bool slanted_vertex(std::uint32_t v) const { return slanted(prev_edge[v]) || slanted(next_edge[v]); }
   bool edges_adjacent(std::uint32_t e, std::uint32_t f) const {
     const auto& x = edges[e];
     const auto& y = edges[f];

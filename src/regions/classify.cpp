@@ -73,14 +73,6 @@ class Classifier {
         return tooth_generation_[static_cast<std::size_t>(a)];
     return 0;
   }
-  // Does a slanted edge end at vertex v?
-  bool slanted_vertex(std::uint32_t v) const {
-    const auto& b = ft_.boundary();
-    const Point& p = b.vertices[v];
-    const Point& u = b.vertices[b.edges[b.prev_edge[v]].a];
-    const Point& w = b.vertices[b.edges[b.next_edge[v]].b];
-    return (u.x != p.x && u.y != p.y) || (w.x != p.x && w.y != p.y);
-  }
   // Splits the leaves among `cells` and restores the refinement rules;
   // false if there were none.
   bool split_all(const std::vector<std::uint32_t>& cells) {
@@ -155,7 +147,7 @@ void Classifier::classify_leaves() {
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
         if (std::hypot(dx, dy) <
-            (slanted_vertex(v) ? opt_.slanted_reflex_clearance : opt_.reflex_clearance) * g)
+            (b.slanted_vertex(v) ? opt_.slanted_reflex_clearance : opt_.reflex_clearance) * g)
           in = false;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
@@ -388,13 +380,8 @@ Classification Classifier::run() {
       const auto& bd = ft_.boundary();
       for (std::uint32_t c : leaves_) {
         if (interior_[c] || !in_domain(c)) continue;
-        bool slanted = false;
-        for (std::uint32_t e : ft_.edges_near(c)) {
-          const Point& a = bd.vertices[bd.edges[e].a];
-          const Point& b = bd.vertices[bd.edges[e].b];
-          if (a.x != b.x && a.y != b.y) slanted = true;
-        }
-        if (!slanted) continue;
+        const auto near = ft_.edges_near(c);
+        if (std::none_of(near.begin(), near.end(), [&](std::uint32_t e) { return bd.slanted(e); })) continue;
         const double g = qt_.size(qt_.cells()[c].key);
         const double d = ft_.distance_to_boundary(c);
         if (d <= 0) continue;
