@@ -101,40 +101,42 @@ bool expansion_safe(std::initializer_list<double> v) {
   return true;
 }
 
-// Exact (b - a) x (c - a).
-int orient_exact(const Point& a, const Point& b, const Point& c) {
-  if (expansion_safe({a.x, a.y, b.x, b.y, c.x, c.y})) {
+// One term s * a * b of an exact sum of products.
+struct ProductTerm {
+  double a, b, s;
+};
+
+// Exact sign of a sum of products: floating-point expansions while no
+// product can over- or underflow, GMP otherwise.
+int sign_of_products(std::initializer_list<ProductTerm> terms) {
+  bool safe = true;
+  for (const ProductTerm& t : terms) safe = safe && expansion_safe({t.a, t.b});
+  if (safe) {
     ExactSum e;
-    e.add_product(b.x, c.y, 1);
-    e.add_product(b.y, c.x, -1);
-    e.add_product(a.x, c.y, -1);
-    e.add_product(a.y, c.x, 1);
-    e.add_product(a.x, b.y, 1);
-    e.add_product(a.y, b.x, -1);
+    for (const ProductTerm& t : terms) e.add_product(t.a, t.b, t.s);
     return e.sign();
   }
-  mpq_class ax(a.x), ay(a.y), bx(b.x), by(b.y), cx(c.x), cy(c.y);
-  mpq_class det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-  return sign_of(det);
+  mpq_class v = 0;
+  for (const ProductTerm& t : terms) v += mpq_class(t.a) * mpq_class(t.b) * static_cast<int>(t.s);
+  return sign_of(v);
 }
 
-// Exact (a - b) . (c - d).
+// Exact (b - a) x (c - a), expanded: bx cy - by cx - ax cy + ay cx + ax by - ay bx.
+int orient_exact(const Point& a, const Point& b, const Point& c) {
+  return sign_of_products(
+      {{b.x, c.y, 1}, {b.y, c.x, -1}, {a.x, c.y, -1}, {a.y, c.x, 1}, {a.x, b.y, 1}, {a.y, b.x, -1}});
+}
+
+// Exact (a - b) . (c - d), expanded.
 int dot4_exact(const Point& a, const Point& b, const Point& c, const Point& d) {
-  if (expansion_safe({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y})) {
-    ExactSum e;
-    e.add_product(a.x, c.x, 1);
-    e.add_product(a.x, d.x, -1);
-    e.add_product(b.x, c.x, -1);
-    e.add_product(b.x, d.x, 1);
-    e.add_product(a.y, c.y, 1);
-    e.add_product(a.y, d.y, -1);
-    e.add_product(b.y, c.y, -1);
-    e.add_product(b.y, d.y, 1);
-    return e.sign();
-  }
-  mpq_class v = (mpq_class(a.x) - mpq_class(b.x)) * (mpq_class(c.x) - mpq_class(d.x)) +
-                (mpq_class(a.y) - mpq_class(b.y)) * (mpq_class(c.y) - mpq_class(d.y));
-  return sign_of(v);
+  return sign_of_products({{a.x, c.x, 1},
+                           {a.x, d.x, -1},
+                           {b.x, c.x, -1},
+                           {b.x, d.x, 1},
+                           {a.y, c.y, 1},
+                           {a.y, d.y, -1},
+                           {b.y, c.y, -1},
+                           {b.y, d.y, 1}});
 }
 
 }  // namespace
