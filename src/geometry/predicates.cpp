@@ -204,7 +204,7 @@ bool obtuse_beyond_tolerance(const Point& o, const Point& a, const Point& b) {
   const long double vx = static_cast<long double>(b.x) - o.x, vy = static_cast<long double>(b.y) - o.y;
   const long double d = ux * vx + uy * vy;
   const long double n = (ux * ux + uy * uy) * (vx * vx + vy * vy);
-  if (std::isfinite(static_cast<double>(n)) && n > 0) {
+  if (std::isfinite(n) && n > 0) {
     const long double r = d * d / n;
     if (r > 1.1L * kSin2RightAngleTolerance) return true;
     if (r < 0.9L * kSin2RightAngleTolerance) return false;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "geometry/format.hpp"
@@ -368,7 +369,8 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
     prev_g = g;
   }
   std::stable_sort(with_gaps.begin(), with_gaps.end(), by_t);
-  const bool horizontal_edge = a.y == q.y, vertical_edge = a.x == q.x;
+  // On an axis-parallel edge a + t (q - a) is always exactly on it.
+  const bool axis_edge = a.x == q.x || a.y == q.y;
   double last = 0;
   bool last_right = false;
   for (const EdgeCandidate& ec : with_gaps) {
@@ -378,16 +380,12 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
     if (ec.t <= last) continue;
     UpperPoint ep;
     const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);
-    if (horizontal_edge) {
-      ep.p = {ec.kind == EdgeCandidate::vertical ? ec.fixed : x, a.y};
-    } else if (vertical_edge) {
-      ep.p = {a.x, ec.kind == EdgeCandidate::horizontal ? ec.fixed : y};
-    } else if (ec.kind == EdgeCandidate::horizontal) {
+    if (ec.kind == EdgeCandidate::horizontal) {
       ep.p = {x, ec.fixed};
     } else if (ec.kind == EdgeCandidate::vertical) {
       ep.p = {ec.fixed, y};
-    } else if (ec.kind == EdgeCandidate::foot) {
-      ep.p = geometry::point_on_segment(a, q, ec.t, 0).p;
+    } else if (ec.kind == EdgeCandidate::foot || axis_edge) {
+      ep.p = {x, y};
     } else {
       ep.p = geometry::point_on_segment(a, q, ec.t, std::min(1e-3, 0.01 * ec.g / len)).p;
     }
@@ -640,14 +638,14 @@ void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vect
     const int nc = static_cast<int>(std::lround(cols)), nr = static_cast<int>(std::lround(h / sq));
     if (std::fabs(cols - nc) > 1e-9 || nc < 1 || nc > kPocketWidth) continue;
     // Every staircase vertex between i and l on the s/2 lattice.
-    std::unordered_map<PointKey, int, geometry::PointKeyHash> on_chain;
+    std::unordered_set<PointKey, geometry::PointKeyHash> on_chain;
     bool lattice = true;
     for (std::size_t j = i; j <= l && lattice; ++j) {
       const Point& q = stair_[j].p;
       const double a = ((q.x - C1.x) * along.x + (q.y - C1.y) * along.y) / (sq / 2);
       const double b = ((q.x - C1.x) * up.x + (q.y - C1.y) * up.y) / (sq / 2);
       if (std::fabs(a - std::round(a)) > 1e-9 || std::fabs(b - std::round(b)) > 1e-9) lattice = false;
-      on_chain[key_of(q)] = 1;
+      on_chain.insert(key_of(q));
     }
     if (!lattice) continue;
     auto at = [&](double a, double b) {  // lattice point, in squares from C1
