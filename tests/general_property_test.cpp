@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "gen/general_gen.hpp"
+#include "support/mesh_verdict.hpp"
 
 namespace {
 
@@ -107,32 +108,11 @@ Outcome run_one(const GeneratedDomain& g) {
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (out.kind != Kind::meshed) return out;
 
-  std::ostringstream s;
-  s.precision(10);
-  bool ok = true;
-  auto fail = [&]() -> std::ostringstream& {
-    s << (ok ? "" : "; ");
-    ok = false;
-    return s;
-  };
-  const nicemesh::CheckReport check = nicemesh::check(domain, result.mesh);
-  if (!check.ok()) {
-    fail() << "check() failed: valid=" << check.valid << " non_obtuse=" << check.non_obtuse
-           << " obtuse_triangles=" << check.obtuse_triangles << "; problems:";
-    const std::size_t shown = std::min<std::size_t>(check.problems.size(), 5);
-    for (std::size_t k = 0; k < shown; ++k) s << "\n    " << check.problems[k];
-    if (check.problems.size() > shown) s << "\n    ... " << check.problems.size() - shown << " more";
-  }
-  const double min_bound = std::min(kMinAngle, g.min_angle_deg) - kAngleSlack;
-  if (!(result.report.min_angle_deg >= min_bound))
-    fail() << "min angle " << result.report.min_angle_deg << " < min(25, smallest input angle "
-           << g.min_angle_deg << ") degrees";
-  if (!(result.report.max_angle_deg <= kMaxAngle))
-    fail() << "max angle " << result.report.max_angle_deg << " > 90 degrees";
-  if (result.mesh.triangles.empty()) fail() << "empty mesh";
-  if (!ok) {
+  const std::string problems = nicemesh::testsupport::mesh_problems(
+      domain, result, {std::min(kMinAngle, g.min_angle_deg) - kAngleSlack, kMaxAngle, false});
+  if (!problems.empty()) {
     out.kind = Kind::bad;
-    out.message = s.str();
+    out.message = problems;
   }
   return out;
 }

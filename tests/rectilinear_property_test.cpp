@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "gen/rectilinear_gen.hpp"
+#include "support/mesh_verdict.hpp"
 
 namespace {
 
@@ -92,31 +93,9 @@ Outcome run_one(const GeneratedDomain& g) {
     out.message = std::string("mesh() threw an unexpected exception: ") + e.what();
     return out;
   }
-  std::ostringstream s;
-  s.precision(10);
-  const nicemesh::CheckReport check = nicemesh::check(domain, result.mesh);
-  if (!check.ok()) {
-    s << "check() failed: valid=" << check.valid << " non_obtuse=" << check.non_obtuse
-      << " obtuse_triangles=" << check.obtuse_triangles << "; problems:";
-    const std::size_t shown = std::min<std::size_t>(check.problems.size(), 5);
-    for (std::size_t k = 0; k < shown; ++k) s << "\n    " << check.problems[k];
-    if (check.problems.size() > shown) s << "\n    ... " << check.problems.size() - shown << " more";
-    out.ok = false;
-  }
-  if (!(result.report.min_angle_deg >= kMinAngle)) {
-    s << (out.ok ? "" : "; ") << "min angle " << result.report.min_angle_deg << " < " << kMinAngle
-      << " degrees";
-    out.ok = false;
-  }
-  if (!(result.report.max_angle_deg <= kMaxAngle)) {
-    s << (out.ok ? "" : "; ") << "max angle " << result.report.max_angle_deg << " > 90 degrees";
-    out.ok = false;
-  }
-  if (result.mesh.triangles.empty()) {
-    s << (out.ok ? "" : "; ") << "empty mesh";
-    out.ok = false;
-  }
-  out.message = s.str();
+  // Rectilinear meshes are exactly non-obtuse (no rounded points).
+  out.message = nicemesh::testsupport::mesh_problems(domain, result, {kMinAngle, kMaxAngle, true});
+  out.ok = out.message.empty();
   return out;
 }
 
@@ -147,11 +126,18 @@ std::vector<Case> fixed_cases() {
     for (std::uint64_t seed = 0; seed < 10; ++seed) cases.push_back({f, seed});
   // Regression cases from long runs: each failed once (a side midpoint two
   // transition regions both needed was decided by the first alone).
-  const std::pair<Family, std::uint64_t> regressions[] = {
-      {Family::comb, 501},     {Family::comb, 2044},   {Family::letter, 2003},
-      {Family::letter, 2008},  {Family::letter, 2034}, {Family::letter, 2099},
-      {Family::letter, 2122},  {Family::random_orthogonal, 2058}, {Family::random_orthogonal, 2108},
-      {Family::spiral, 2041},  {Family::spiral, 2104}, {Family::spiral, 2134}};
+  const std::pair<Family, std::uint64_t> regressions[] = {{Family::comb, 501},
+                                                          {Family::comb, 2044},
+                                                          {Family::letter, 2003},
+                                                          {Family::letter, 2008},
+                                                          {Family::letter, 2034},
+                                                          {Family::letter, 2099},
+                                                          {Family::letter, 2122},
+                                                          {Family::random_orthogonal, 2058},
+                                                          {Family::random_orthogonal, 2108},
+                                                          {Family::spiral, 2041},
+                                                          {Family::spiral, 2104},
+                                                          {Family::spiral, 2134}};
   for (const auto& [f, seed] : regressions) cases.push_back({f, seed});
   return cases;
 }

@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include "support/mesh_verdict.hpp"
+
 namespace nicemesh {
 namespace {
 
@@ -55,15 +57,12 @@ void run_case(Row& row, const std::string& name, const std::vector<Point>& ring,
     if (row.first_refusal.empty()) row.first_refusal = name + ": " + e.what();
     return;
   }
-  const CheckReport check = nicemesh::check(domain, result.mesh);
-  const double min_bound = std::min(kMinAngle, input_angle) - 1e-9;
-  const bool good =
-      check.ok() && result.report.min_angle_deg >= min_bound && result.report.max_angle_deg <= 90.0 + 2e-7;
-  if (!good) {
+  CheckReport check;
+  const std::string problems = testsupport::mesh_problems(
+      domain, result, {std::min(kMinAngle, input_angle) - 1e-9, 90.0 + 2e-7, false}, &check);
+  if (!problems.empty()) {
     ++row.bad;
-    ADD_FAILURE() << name << ": bad mesh: valid=" << check.valid << " non_obtuse=" << check.non_obtuse
-                  << " min " << result.report.min_angle_deg << " max " << result.report.max_angle_deg
-                  << (check.problems.empty() ? "" : "; " + check.problems.front());
+    ADD_FAILURE() << name << ": bad mesh: " << problems;
     return;
   }
   ++row.meshed;
