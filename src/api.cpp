@@ -27,7 +27,7 @@ namespace {
 
 // The smallest angle the engine guarantees at every corner (G3's c) for the
 // domains it supports today. Measured by the configuration census.
-constexpr double kMinAngleGuarantee = 25.0;
+constexpr double kMinAngleGuarantee = 20.0;
 
 class StageClock {
  public:

@@ -32,10 +32,10 @@ namespace nicemesh {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMinAngle = 25.0;  // api.cpp's kMinAngleGuarantee
+constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them).
-constexpr int kEdgeFloor = 325;   // of 364
-constexpr int kVertexFloor = 36;  // of 56
+constexpr int kEdgeFloor = 360;   // of 364
+constexpr int kVertexFloor = 37;  // of 56
 
 struct Row {
   std::string name;

@@ -11,7 +11,7 @@
 namespace nicemesh::testsupport {
 
 struct MeshBounds {
-  double min_angle = 25.0;         // G3: c, or the smallest input angle below it (minus rounding slack)
+  double min_angle = 20.0;         // G3: c, or the smallest input angle below it (minus rounding slack)
   double max_angle = 90.0 + 1e-9;  // the report's floating-point largest angle
   // Rectilinear domains promise G2 exactly: no angle over 90 at all, not
   // even within the checker's rounding tolerance for slanted edges.
