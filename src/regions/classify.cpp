@@ -137,7 +137,18 @@ void Classifier::classify_leaves() {
   for (std::uint32_t c : leaves_) {
     const auto& k = qt_.cells()[c].key;
     const double g = qt_.size(k);
-    bool in = ft_.centre_status(c) == CentreStatus::inside && ft_.distance_to_boundary(c) >= opt_.alpha * g;
+    const double clearance = ft_.distance_to_boundary(c);
+    bool in = ft_.centre_status(c) == CentreStatus::inside && clearance >= opt_.slanted_alpha * g;
+    if (in && clearance < opt_.alpha * g) {
+      // Within alpha g only of slanted edges.
+      const Point lo = qt_.lower_left(k);
+      const Point hi{lo.x + g, lo.y + g};
+      const double a2 = opt_.alpha * g * opt_.alpha * g;
+      for (std::uint32_t e : ft_.edges_near(c))
+        if (!b.slanted(e) &&
+            detail::squared_distance_segment_box(b.vertices[b.edges[e].a], b.vertices[b.edges[e].b], lo, hi) < a2)
+          in = false;
+    }
     if (in) {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
@@ -159,7 +170,8 @@ void Classifier::classify_leaves() {
         const double reach = 3 * g;
         const Point ext_in{p.x + (p.x - u.x) / lin * reach, p.y + (p.y - u.y) / lin * reach};
         const Point ext_out{p.x - (w.x - p.x) / lout * reach, p.y - (w.y - p.y) / lout * reach};
-        const double a2 = opt_.alpha * g * opt_.alpha * g;
+        const double av = b.slanted_vertex(v) ? opt_.slanted_alpha : opt_.alpha;
+        const double a2 = av * g * av * g;
         // Band where the two continued edge bands overlap: the corner
         // rectangle between the vertex and the staircase's corner.
         if (detail::squared_distance_segment_box(p, ext_in, lo, hi) < a2 &&
@@ -396,7 +408,7 @@ Classification Classifier::run() {
           for (std::uint32_t e : ft_.edges_near(c))
             best = std::min(best, detail::squared_distance_segment_box(bd.vertices[bd.edges[e].a],
                                                                        bd.vertices[bd.edges[e].b], clo, chi));
-          const double need = opt_.alpha * g / 2;
+          const double need = opt_.slanted_alpha * g / 2;
           if (best >= need * need) child_interior = true;
         }
         if (!child_interior) continue;

@@ -40,6 +40,13 @@ struct Classification {
 
 struct ClassifyOptions {
   double alpha = 0.5;
+  // The clearance from slanted edges, in cell sides. The band of a slanted
+  // edge is triangulated by ring_band's program, which finds a non-obtuse
+  // band more often where the band is thinner: on 200 moderate property
+  // domains (c = 20) 0.5 meshes 41, 0.4 meshes 60 (seeds 1000-1199), and
+  // 35 against 48 (seeds 3000-3199); 0.35 and 0.45 mesh fewer. Edges along
+  // an axis keep alpha, so rectilinear domains mesh as before.
+  double slanted_alpha = 0.4;
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
