@@ -37,6 +37,7 @@ namespace fs = std::filesystem;
 using nicemesh::testgen::Family;
 using nicemesh::testgen::GeneratedDomain;
 
+// Rectilinear domains keep 25 degrees, more than G3's c = 20 (README).
 constexpr double kMinAngle = 25.0;
 // The exact right-angle test is check().non_obtuse; the floating-point
 // report computes an exact right angle from rounded differences and may

@@ -207,6 +207,9 @@ TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
   EXPECT_EQ(sum.failed, 0u);
   // Something was actually exercised.
   EXPECT_GT(sum.meshed + sum.unsupported + sum.refused + sum.rejected, 50u);
+  // The files that mesh today (README "What works today"): the floor, so
+  // that an engine change that loses one fails here.
+  EXPECT_GE(sum.meshed, 18u);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 // for that configuration yet), and over the meshed ones the smallest angle
 // at a Steiner point and the largest excess of an angle over 90 degrees
 // (within G2's 1e-7 tolerance; 0 means exactly non-obtuse). A bad mesh (checker failure,
-// an angle below min(25, theta) or above 90 + 1e-7) fails the test at
+// an angle below min(c = 20, theta) or above 90 + 1e-7) fails the test at
 // once. The meshed counts are asserted against the floor measured today;
 // the target is every case, and then the smallest angle is G3's c.
 #include <gtest/gtest.h>
