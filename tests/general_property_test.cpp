@@ -339,9 +339,9 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
   constexpr std::uint64_t kSeeds = 40;
   std::vector<Case> cases;
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
-  // The default is the floor measured today (10 of 40, see README "Status");
+  // The default is the floor measured today (30 of 40, see README "Status");
   // the target is all of them.
-  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 10);
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 30);
   const auto tally = run_cases(cases, strict(), 20);
   const std::string summary = table(tally);
   std::printf("%s", summary.c_str());

@@ -41,6 +41,11 @@ constexpr std::size_t kSlots = kBridgeSlot + (kPocketWidth - 1);
 using geometry::format_point;
 
 double dist(const Point& a, const Point& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+// |ab| > r, without the square root (the program's hot test).
+bool farther_than(const Point& a, const Point& b, double r) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return dx * dx + dy * dy > r * r;
+}
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 
 // Right angles on slanted edges (perpendicular feet) are rounded, so the
@@ -59,6 +64,8 @@ struct UpperPoint {
   std::uint32_t edge = 0;    // ring edge of the piece that starts here
   std::int32_t vertex = -1;  // Boundary vertex, if this is a ring vertex
   std::int32_t fan = -1;     // the vertex whose ring point this is
+  float phi = 0;             // a ring point: its angle at that vertex from the incoming edge
+  float theta = 0;           // a ring point: the vertex's interior angle
   bool optional = false;
   bool cuttable = false;  // an acute vertex: the band may cut it off
 };
@@ -132,7 +139,15 @@ class RingBand {
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
-  const UpperPoint& up(std::int64_t x) const { return upper_[static_cast<std::size_t>(x % m_)]; }
+  // Extended indices run over a few turns of the ring; the division is the
+  // program's most frequent operation, so small turns subtract instead.
+  std::int64_t wrap(std::int64_t x) const { return x < m_ ? x : (x < 2 * m_ ? x - m_ : x % m_); }
+  // The next mandatory upper point after extended index x (extended).
+  std::int64_t next_mandatory(std::int64_t x) const {
+    const std::int64_t r = wrap(x);
+    return next_mandatory_[static_cast<std::size_t>(r)] + (x - r);
+  }
+  const UpperPoint& up(std::int64_t x) const { return upper_[static_cast<std::size_t>(wrap(x))]; }
   double up_pos(std::int64_t x) const {
     return upper_[static_cast<std::size_t>(x % m_)].pos + S_ * (x / m_ - 1);
   }
@@ -298,7 +313,8 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   const double din = std::atan2(u.y - a.y, u.x - a.x);
   std::vector<double> phis, radii;
   const int k0 = std::max(2, static_cast<int>(std::ceil(theta / 90.0)));
-  for (int div : {k0, k0 + 1, std::max(k0 + 2, static_cast<int>(std::ceil(theta / 60.0)))})
+  const int k1 = std::max(k0 + 2, static_cast<int>(std::ceil(theta / 40.0)));
+  for (int div = k0; div <= k1; ++div)
     for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
   double to_stair = std::numeric_limits<double>::infinity();
   const std::vector<StairVertex> around = near_stairs(a, 3.0 * gv);
@@ -334,6 +350,8 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
       rp.pos = start_pos_[k];
       rp.edge = e;
       rp.fan = static_cast<std::int32_t>(v);
+      rp.phi = static_cast<float>(phi);
+      rp.theta = static_cast<float>(theta);
       rp.optional = true;
       upper_.push_back(rp);
     }
@@ -423,9 +441,8 @@ void RingBand::build_upper() {
     // non-obtuseness decided with G2's tolerance like every other triangle.
     vp.cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     upper_.push_back(vp);
-    if (theta > opt_.fan_above) {
+    if (theta > opt_.fan_above && !vp.cuttable) {
       add_ring_points(k, theta);
-      vp.cuttable = false;
       upper_.push_back(vp);  // the second visit of v
     }
     add_edge_points(k, cand[k]);
@@ -730,20 +747,28 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   const UpperPoint& u = up(x);
   const UpperPoint& w = up(y);
   const Point& L = lower_[node].p;
-  // Between x and y: only optional points, or exactly one cuttable vertex.
-  const std::int64_t nm = next_mandatory_[static_cast<std::size_t>(x % m_)] + (x / m_) * m_;
+  // Between x and y: only optional points, or exactly one vertex: a
+  // cuttable one (the cut), or a fan vertex passed between a ring point of
+  // it and a point off its fan (a cap step, below).
+  const std::int64_t nm = next_mandatory(x);
   std::int64_t cut = -1;
+  std::int32_t cap = -1;
   if (nm < y) {
     const UpperPoint& c = up(nm);
-    const std::int64_t nm2 = next_mandatory_[static_cast<std::size_t>(nm % m_)] + (nm / m_) * m_;
-    if (!c.cuttable || nm2 < y || u.fan >= 0 || w.fan >= 0) return kUnreached;
-    cut = nm;
+    const std::int64_t nm2 = next_mandatory(nm);
+    if (nm2 < y) return kUnreached;
+    if (c.cuttable && u.fan < 0 && w.fan < 0)
+      cut = nm;
+    else if (c.vertex >= 0 && ((u.fan < 0 && w.fan == c.vertex) || (u.fan == c.vertex && w.fan < 0)))
+      cap = c.vertex;
+    else
+      return kUnreached;
   }
   if (u.p == w.p) {  // the two visits of a vertex with no ring point between
     return (u.vertex >= 0 && u.vertex == w.vertex && cut < 0) ? kStartScore : kUnreached;
   }
   const double reach = opt_.max_reach * lower_[node].g;
-  if (dist(u.p, w.p) > reach) return kUnreached;
+  if (farther_than(u.p, w.p, reach)) return kUnreached;
   float s = triangle_score(u.p, w.p, L);
   if (s < 0 || covers_reflex(node, u.p, w.p, L)) return kUnreached;
   if (cut >= 0) {
@@ -752,8 +777,13 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
     if (s < 0) return kUnreached;
     if (out) out->push_back({u.p, v, w.p});
   }
-  if (u.fan >= 0 && u.fan == w.fan) {
-    const Point& v = b_.vertices[static_cast<std::uint32_t>(u.fan)];
+  // A fan triangle at v: between two ring points of v, or in a cap step
+  // from a point before v on the ring to a ring point (or from a ring point
+  // to a point after v), which leaves v off the band's upper chain: the
+  // ring points then replace v, like the two edge points of a cut.
+  const std::int32_t fan_vertex = cap >= 0 ? cap : (u.fan >= 0 && u.fan == w.fan ? u.fan : -1);
+  if (fan_vertex >= 0) {
+    const Point& v = b_.vertices[static_cast<std::uint32_t>(fan_vertex)];
     s = std::min(s, triangle_score(v, w.p, u.p));
     if (s < 0) return kUnreached;
     if (out) out->push_back({v, w.p, u.p});
@@ -767,7 +797,7 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   const Point& U = up(x).p;
   const Point& a = lower_[node].p;
   const Point& c = lower_[mv.to].p;
-  if (dist(a, U) > opt_.max_reach * lower_[node].g) return kUnreached;
+  if (farther_than(a, U, opt_.max_reach * lower_[node].g)) return kUnreached;
   float s = std::min(mv.extra, triangle_score(a, U, c));
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
@@ -799,11 +829,27 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
       if (v < 0) continue;
       // Upper steps within this node: up to the next mandatory point (or
       // the one after a cuttable vertex).
-      std::int64_t limit = next_mandatory_[static_cast<std::size_t>(x % m_)] + (x / m_) * m_;
-      if (up(limit).cuttable && up(x).fan < 0)
-        limit = next_mandatory_[static_cast<std::size_t>(limit % m_)] + (limit / m_) * m_;
-      limit = std::min({hi_[k], x + (up(x).fan >= 0 || up(x).vertex >= 0 ? 400 : 64), limit});
+      std::int64_t limit = next_mandatory(x);
+      const UpperPoint &ux = up(x), &ul = up(limit);
+      const bool over_cut = ul.cuttable && ux.fan < 0;
+      const bool cap_in = ux.fan < 0 && ul.vertex >= 0 && up(limit + 1).fan == ul.vertex;
+      const bool cap_out = ux.fan >= 0 && ul.vertex == ux.fan;
+      // A fan triangle's angle at v is the step in phi (from the incoming
+      // edge for a cap in, to the outgoing edge for a cap out): beyond 90
+      // degrees (with a margin for the rounded phi) it is obtuse, and so
+      // for every later ring point, as they come in increasing phi.
+      constexpr float kPhiMargin = 1.0f;
+      if (over_cut || cap_in || (cap_out && ux.theta - ux.phi <= 90 + kPhiMargin))
+        limit = next_mandatory(limit);
+      limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
+      const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
+      const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
       for (std::int64_t y = x + 1; y <= limit; ++y) {
+        const UpperPoint& uy = up(y);
+        if (fan_from && uy.fan >= 0 && uy.phi - phi_from > 90 + kPhiMargin) {
+          y = next_mandatory(y) - 1;  // on to the vertex's second visit
+          continue;
+        }
         const std::int64_t iy = at(k, y);
         const float cur = value_[static_cast<std::size_t>(iy)];
         if (cur >= v) continue;
@@ -852,7 +898,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     if (bk.move < 0) {
       upper_step(static_cast<std::uint32_t>(pk), bk.x, x, &r.triangles);
       // A cut vertex lies between: it is on the boundary too.
-      const std::int64_t nm = next_mandatory_[static_cast<std::size_t>(bk.x % m_)] + (bk.x / m_) * m_;
+      const std::int64_t nm = next_mandatory(bk.x);
       if (nm < x) used_x.push_back(nm);
       used_x.push_back(bk.x);
     } else {

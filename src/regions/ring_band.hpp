@@ -7,11 +7,16 @@
 // Steiner points: the perpendicular feet of the nearby staircase vertices,
 // their horizontal and vertical projections, and midpoints of the gaps
 // between those. Points on a slanted edge are exactly representable where
-// the input allows it (geometry/segment_point.hpp). At a vertex with a large
-// interior angle (reflex vertices) the chain visits the vertex twice with
-// optional *ring points* around it in between; a step between two ring
-// points also adds the fan triangle to the vertex, so the angle at the
-// vertex is split into pieces the score sees.
+// the input allows it (geometry/segment_point.hpp). At every vertex of more
+// than 90 degrees the chain visits the vertex twice with optional *ring
+// points* around it in between; a step between two ring points also adds
+// the fan triangle to the vertex, so the angle at the vertex is split into
+// pieces the score sees. A *cap step* goes from a point before the vertex
+// straight to one of its ring points (or from a ring point to a point after
+// the vertex), with the fan triangle on the edge piece: the vertex then
+// leaves the band's chain and the ring points stand in for it (a vertex
+// region of O(1) triangles, paper section 6.2), much as the two edge points
+// of a cut stand in for an acute vertex.
 //
 // Lower chain: the staircase vertices in ring direction (interior-cell side
 // midpoints optional), with *ears* at the staircase's notches (the triangle
@@ -47,7 +52,9 @@ struct RingBandOptions {
   // Longest triangle side on the ring, in cell sides.
   double max_reach = 3.5;
   // Vertices with an interior angle above this (degrees) get ring points.
-  double fan_above = 200.0;
+  // With cap steps, on 200 moderate property domains (seeds 1000-1199):
+  // above 200 degrees 114 mesh, above 150 130, above 90 157 (60 the same).
+  double fan_above = 90.0;
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
 };
