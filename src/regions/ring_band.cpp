@@ -441,7 +441,7 @@ void RingBand::build_upper() {
     // non-obtuseness decided with G2's tolerance like every other triangle.
     vp.cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     upper_.push_back(vp);
-    if (theta > opt_.fan_above && !vp.cuttable) {
+    if ((theta > opt_.fan_above && !vp.cuttable) || (vp.cuttable && theta > opt_.fan_acute_above)) {
       add_ring_points(k, theta);
       upper_.push_back(vp);  // the second visit of v
     }
@@ -755,7 +755,9 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   std::int32_t cap = -1;
   if (nm < y) {
     const UpperPoint& c = up(nm);
-    const std::int64_t nm2 = next_mandatory(nm);
+    std::int64_t nm2 = next_mandatory(nm);
+    // A cut passes both visits of a fan vertex when it uses no ring point.
+    if (c.cuttable && u.fan < 0 && w.fan < 0 && nm2 < y && up(nm2).vertex == c.vertex) nm2 = next_mandatory(nm2);
     if (nm2 < y) return kUnreached;
     if (c.cuttable && u.fan < 0 && w.fan < 0)
       cut = nm;
@@ -841,6 +843,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
       constexpr float kPhiMargin = 1.0f;
       if (over_cut || cap_in || (cap_out && ux.theta - ux.phi <= 90 + kPhiMargin))
         limit = next_mandatory(limit);
+      if (over_cut && up(limit).vertex == ul.vertex) limit = next_mandatory(limit);  // both visits
       limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;

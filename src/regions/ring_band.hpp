@@ -55,6 +55,9 @@ struct RingBandOptions {
   // With cap steps, on 200 moderate property domains (seeds 1000-1199):
   // above 200 degrees 114 mesh, above 150 130, above 90 157 (60 the same).
   double fan_above = 90.0;
+  // Acute vertices above this angle get ring points too (the cut stays
+  // possible): the fan splits the angle into pieces the score sees.
+  double fan_acute_above = 40.0;
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
 };
