@@ -353,6 +353,18 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
                                 << summary;
 }
 
+// Domains of the long runs that a construction was made for: each must
+// mesh (refusals fail). Moderate 1008, 1011, 1032, 1065 and 1092 had no
+// non-obtuse band before ring_band's cap steps (stuck within 1.5 cells of
+// a vertex: nearly straight, reflex or obtuse); with them all five mesh.
+TEST(GeneralPropertySuite, RegressionDomainsMesh) {
+  const std::vector<Case> cases{{Family::moderate, 1008}, {Family::moderate, 1011}, {Family::moderate, 1032},
+                                {Family::moderate, 1065}, {Family::moderate, 1092}};
+  const auto tally = run_cases(cases, true, 20);
+  const Tally sum = sum_of(tally);
+  EXPECT_EQ(sum.meshed, cases.size()) << table(tally);
+}
+
 // Every family, 6 seeds each (two per transform). Bad meshes fail; refusals
 // fail only with NICEMESH_GENERAL_STRICT=1.
 TEST(GeneralPropertySuite, AllFamilies) {

@@ -829,8 +829,9 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
       const float v = value_[static_cast<std::size_t>(at(k, x))];
       if (v < 0) continue;
-      // Upper steps within this node: up to the next mandatory point (or
-      // the one after a cuttable vertex).
+      // Upper steps within this node: up to the next mandatory point, or
+      // beyond it over a cuttable vertex (both visits of a fanned one) or in
+      // a cap step.
       std::int64_t limit = next_mandatory(x);
       const UpperPoint &ux = up(x), &ul = up(limit);
       const bool over_cut = ul.cuttable && ux.fan < 0;
