@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <span>
 #include <string>
 #include <unordered_map>
 
@@ -89,6 +90,20 @@ class Classifier {
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
   bool match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
              std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split);
+  // Whether the box [lo, lo + size]^2 keeps its clearance from every edge
+  // in `edges`: alpha * size from axis-parallel edges, slanted_alpha * size
+  // from slanted ones (ClassifyOptions).
+  bool clear_of_edges(std::span<const std::uint32_t> edges, const Point& lo, double size) const {
+    const auto& b = ft_.boundary();
+    const Point hi{lo.x + size, lo.y + size};
+    for (std::uint32_t e : edges) {
+      const double need = (b.slanted(e) ? opt_.slanted_alpha : opt_.alpha) * size;
+      if (detail::squared_distance_segment_box(b.vertices[b.edges[e].a], b.vertices[b.edges[e].b], lo, hi) <
+          need * need)
+        return false;
+    }
+    return true;
+  }
   double clearance_ratio(std::uint32_t c) const {
     return ft_.distance_to_boundary(c) / qt_.size(qt_.cells()[c].key);
   }
@@ -137,18 +152,7 @@ void Classifier::classify_leaves() {
   for (std::uint32_t c : leaves_) {
     const auto& k = qt_.cells()[c].key;
     const double g = qt_.size(k);
-    const double clearance = ft_.distance_to_boundary(c);
-    bool in = ft_.centre_status(c) == CentreStatus::inside && clearance >= opt_.slanted_alpha * g;
-    if (in && clearance < opt_.alpha * g) {
-      // Within alpha g only of slanted edges.
-      const Point lo = qt_.lower_left(k);
-      const Point hi{lo.x + g, lo.y + g};
-      const double a2 = opt_.alpha * g * opt_.alpha * g;
-      for (std::uint32_t e : ft_.edges_near(c))
-        if (!b.slanted(e) &&
-            detail::squared_distance_segment_box(b.vertices[b.edges[e].a], b.vertices[b.edges[e].b], lo, hi) < a2)
-          in = false;
-    }
+    bool in = ft_.centre_status(c) == CentreStatus::inside && clear_of_edges(ft_.edges_near(c), qt_.lower_left(k), g);
     if (in) {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
@@ -403,13 +407,7 @@ Classification Classifier::run() {
         bool child_interior = false;
         for (int q = 0; q < 4 && !child_interior; ++q) {
           const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
-          const Point chi{clo.x + g / 2, clo.y + g / 2};
-          double best = std::numeric_limits<double>::infinity();
-          for (std::uint32_t e : ft_.edges_near(c))
-            best = std::min(best, detail::squared_distance_segment_box(bd.vertices[bd.edges[e].a],
-                                                                       bd.vertices[bd.edges[e].b], clo, chi));
-          const double need = opt_.slanted_alpha * g / 2;
-          if (best >= need * need) child_interior = true;
+          if (clear_of_edges(ft_.edges_near(c), clo, g / 2)) child_interior = true;
         }
         if (!child_interior) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
