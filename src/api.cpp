@@ -18,6 +18,7 @@
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "quadtree/refine.hpp"
+#include "regions/acute_cut.hpp"
 #include "regions/classify.hpp"
 #include "regions/rect_band.hpp"
 #include "regions/ring_band.hpp"
@@ -28,6 +29,11 @@ namespace {
 // The smallest angle the engine guarantees at every corner (G3's c) for the
 // domains it supports today. Measured by the configuration census.
 constexpr double kMinAngleGuarantee = 20.0;
+
+// Input vertices below this angle are cut off by their isosceles triangle
+// and meshed by the acute wedge (acute_cut.hpp); the others by the band's
+// vertex fans (ring_band.hpp).
+constexpr double kCutAcuteBelow = 40.0;
 
 class StageClock {
  public:
@@ -94,7 +100,12 @@ Result mesh(const Domain& domain, const Options& options) {
   result.report.warnings = vd.warnings;
   clock.lap("validate");
 
-  const detail::Boundary boundary(vd);
+  // The engine meshes the reduced domain, without the cut triangles; the
+  // wedges join it at the end, on the points its bands put on each cut.
+  const detail::Boundary input_boundary(vd);
+  const std::vector<regions::AcuteCut> cuts = regions::plan_acute_cuts(input_boundary, kCutAcuteBelow);
+  const regions::ReducedDomain reduced = regions::cut_acute_vertices(vd, cuts);
+  const detail::Boundary boundary(reduced.domain);
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
   quadtree::FeatureTree tree(boundary, ro);
@@ -110,6 +121,8 @@ Result mesh(const Domain& domain, const Options& options) {
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
     bands.push_back(rectilinear[r] ? regions::rectilinear_band(tree, r, cls.stairs[r])
                                    : regions::ring_band(tree, r, cls.stairs[r]));
+  regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands);
+  bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
 
   result.mesh = detail::assemble_mesh(vd, tree, cls, bands);
@@ -122,8 +135,8 @@ Result mesh(const Domain& domain, const Options& options) {
   // at least c) that is c. Never return a mesh that breaks it.
   if (result.report.min_angle_deg < kMinAngleGuarantee) {
     std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
-    for (std::uint32_t v = 0; v < boundary.vertices.size(); ++v)
-      input_angle.emplace(geometry::key_of(boundary.vertices[v]), boundary.interior_angle_deg(v));
+    for (std::uint32_t v = 0; v < input_boundary.vertices.size(); ++v)
+      input_angle.emplace(geometry::key_of(input_boundary.vertices[v]), input_boundary.interior_angle_deg(v));
     for (const auto& t : result.mesh.triangles)
       for (int q = 0; q < 3; ++q) {
         const Point& o = result.mesh.vertices[t[q]];

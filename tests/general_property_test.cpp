@@ -1,6 +1,6 @@
 // Property tests of the general engine on generated polygons with holes
 // (tests/gen/general_gen.hpp): every returned mesh must pass the exact
-// checker (G1, G2), keep every angle <= 90 degrees and >= min(25, smallest
+// checker (G1, G2), keep every angle <= 90 degrees and >= min(20, smallest
 // input angle); the engine may instead refuse (UnsupportedError or
 // MeshingError), never return a bad mesh.
 //
@@ -358,8 +358,13 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
 // non-obtuse band before ring_band's cap steps (stuck within 1.5 cells of
 // a vertex: nearly straight, reflex or obtuse); with them all five mesh.
 TEST(GeneralPropertySuite, RegressionDomainsMesh) {
+  // Moderate domains that need the cap steps of ring_band (none meshes
+  // before them), and spiky stars (tips of 1 to 30 degrees) that need the
+  // acute cut of acute_cut.hpp (none meshes before it).
   const std::vector<Case> cases{{Family::moderate, 1008}, {Family::moderate, 1011}, {Family::moderate, 1032},
-                                {Family::moderate, 1065}, {Family::moderate, 1092}};
+                                {Family::moderate, 1065}, {Family::moderate, 1092}, {Family::spike, 5000},
+                                {Family::spike, 5010},    {Family::spike, 5011},    {Family::spike, 5014},
+                                {Family::spike, 5016},    {Family::spike, 5021}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);
@@ -378,6 +383,8 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
+  // The floor measured today (9 of 42 with the acute cut, 6 before it).
+  EXPECT_GE(sum.meshed, 9u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }

@@ -35,7 +35,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them).
 constexpr int kEdgeFloor = 355;   // of 364
-constexpr int kVertexFloor = 37;  // of 56
+constexpr int kVertexFloor = 49;  // of 56
 
 struct Row {
   std::string name;

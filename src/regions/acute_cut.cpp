@@ -1,0 +1,187 @@
+#include "regions/acute_cut.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "geometry/format.hpp"
+#include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/segment_point.hpp"
+#include "regions/acute_wedge.hpp"
+
+namespace nicemesh::regions {
+
+namespace {
+
+// Shares of the incident edges' lengths and of the clearance (see the
+// header): 0.3 leaves 40 % of an edge between the cuts at its two ends, and
+// 0.45 + 0.45 < 1 keeps the discs of two cuts apart.
+constexpr double kLegShare = 0.3;
+constexpr double kClearShare = 0.45;
+
+double length(const Point& p, const Point& q) { return std::hypot(q.x - p.x, q.y - p.y); }
+
+// A directed edge by the bit patterns of its ends.
+using EdgeKey = std::array<std::uint64_t, 4>;
+EdgeKey edge_key(const Point& p, const Point& q) {
+  const geometry::PointKey a = geometry::key_of(p), b = geometry::key_of(q);
+  return {a.x, a.y, b.x, b.y};
+}
+
+}  // namespace
+
+std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_deg) {
+  std::vector<AcuteCut> cuts;
+  for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
+    const double theta = b.interior_angle_deg(v);
+    if (!(theta < below_deg)) continue;
+    const std::uint32_t in = b.prev_edge[v], out = b.next_edge[v];
+    const Point& p = b.vertices[v];
+    const Point& prev = b.vertices[b.edges[in].a];
+    const Point& next = b.vertices[b.edges[out].b];
+    // Clearance: the nearest edge that does not end at v. Linear in the
+    // number of edges per acute vertex (sizing only, floating point).
+    double clear2 = std::numeric_limits<double>::infinity();
+    for (std::uint32_t e = 0; e < b.edges.size(); ++e) {
+      if (b.edges[e].a == v || b.edges[e].b == v) continue;
+      clear2 = std::min(
+          clear2, detail::squared_distance_to_segment(p, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]));
+    }
+    const double len_in = length(p, prev), len_out = length(p, next);
+    const double s = std::min({kLegShare * len_in, kLegShare * len_out, kClearShare * std::sqrt(clear2)});
+    // Exactly on the edges where the coordinates allow (a dyadic parameter
+    // within 0.1 % of the wanted one keeps |vA| = |vB| to 0.1 %).
+    const double t_in = s / len_in, t_out = s / len_out;
+    AcuteCut cut;
+    cut.vertex = v;
+    cut.v = p;
+    cut.theta_deg = theta;
+    cut.a = geometry::point_on_segment(p, prev, t_in, 1e-3 * t_in).p;
+    cut.b = geometry::point_on_segment(p, next, t_out, 1e-3 * t_out).p;
+    cuts.push_back(cut);
+  }
+  return cuts;
+}
+
+ReducedDomain cut_acute_vertices(const detail::ValidDomain& vd, const std::vector<AcuteCut>& cuts) {
+  ReducedDomain out;
+  out.domain = vd;
+  detail::ValidDomain& d = out.domain;
+  for (const AcuteCut& cut : cuts) {
+    const std::uint32_t v = cut.vertex;
+    // v's ring and its position there.
+    std::size_t ring = 0, pos = 0;
+    bool found = false;
+    for (ring = 0; ring < d.rings.size() && !found; ++ring) {
+      const auto& vs = d.rings[ring].vertices;
+      const auto it = std::find(vs.begin(), vs.end(), v);
+      if (it != vs.end()) {
+        pos = static_cast<std::size_t>(it - vs.begin());
+        found = true;
+        break;
+      }
+    }
+    detail::Ring& r = d.rings[ring];
+    const std::size_t n = r.vertices.size();
+    const std::uint32_t seg_in = r.segments[(pos + n - 1) % n], seg_out = r.segments[pos];
+    const auto b_index = static_cast<std::uint32_t>(d.points.size());
+    d.points[v] = cut.a;
+    d.points.push_back(cut.b);
+    d.original_index.push_back(vd.original_index.empty() ? v : vd.original_index[v]);
+    d.segments[seg_out].a = b_index;
+    const auto ab = static_cast<std::uint32_t>(d.segments.size());
+    d.segments.push_back(Segment{v, b_index, 0});
+    // Ring edge k runs from vertices[k] to vertices[k + 1] on segments[k]:
+    // ... prev -> A (seg_in), A -> B (ab), B -> next (seg_out) ...
+    r.vertices.insert(r.vertices.begin() + static_cast<std::ptrdiff_t>(pos + 1), b_index);
+    r.segments.insert(r.segments.begin() + static_cast<std::ptrdiff_t>(pos), ab);
+    out.cut_segment.push_back(ab);
+    out.in_segment.push_back(seg_in);
+    out.out_segment.push_back(seg_out);
+  }
+  return out;
+}
+
+BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary& rb,
+                           const std::vector<AcuteCut>& cuts, std::vector<BandResult>& bands) {
+  BandResult out;
+  if (cuts.empty()) return out;
+  const std::size_t num_segments = reduced.domain.segments.size();
+  std::vector<int> cut_of_segment(num_segments, -1);
+  for (std::size_t k = 0; k < cuts.size(); ++k) cut_of_segment[reduced.cut_segment[k]] = static_cast<int>(k);
+  std::vector<std::uint32_t> edge_of_segment(num_segments, 0);
+  for (std::uint32_t e = 0; e < rb.edges.size(); ++e) edge_of_segment[rb.edges[e].segment] = e;
+
+  // The points the reduced mesh put on each AB; those pieces leave the
+  // bands (AB is inside the input domain).
+  std::vector<std::vector<Point>> on_ab(cuts.size());
+  for (BandResult& band : bands) {
+    auto& pieces = band.ring_pieces;
+    const auto keep =
+        std::stable_partition(pieces.begin(), pieces.end(), [&](const BandResult::RingPiece& piece) {
+          const int k = cut_of_segment[rb.edges[piece.edge].segment];
+          if (k < 0) return true;
+          on_ab[static_cast<std::size_t>(k)].push_back(piece.a);
+          on_ab[static_cast<std::size_t>(k)].push_back(piece.b);
+          return false;
+        });
+    pieces.erase(keep, pieces.end());
+  }
+
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const AcuteCut& cut = cuts[k];
+    // In order from A to B, each point once.
+    std::vector<Point>& ab = on_ab[k];
+    const auto along = [&](const Point& p) { return detail::foot_parameter(p, cut.a, cut.b); };
+    std::sort(ab.begin(), ab.end(), [&](const Point& p, const Point& q) { return along(p) < along(q); });
+    ab.erase(std::unique(ab.begin(), ab.end()), ab.end());
+    if (ab.size() < 2 || !(ab.front() == cut.a) || !(ab.back() == cut.b))
+      throw MeshingError("internal: the band's points on the cut A B of the acute vertex at " +
+                             geometry::format_point(cut.v) + " do not run from A to B",
+                         cut.v);
+    const AcuteWedge wedge = acute_vertex_wedge(cut.v, ab);
+    if (wedge.min_angle_off_apex < 0)
+      throw MeshingError("could not mesh the cut v A B of the acute vertex at " +
+                             geometry::format_point(cut.v) + " (interior angle " +
+                             std::to_string(cut.theta_deg) + " degrees, " + std::to_string(ab.size() - 1) +
+                             " intervals on A B)",
+                         cut.v);
+    // The wedge's edges that no other wedge triangle shares and that are
+    // not on AB lie on the legs: the ring pieces of the input edges there.
+    // Oriented as in their (counter-clockwise) triangle, the domain on the
+    // left, as every ring piece.
+    std::set<EdgeKey> directed, on_cut;
+    for (const auto& t : wedge.triangles)
+      for (int q = 0; q < 3; ++q) directed.insert(edge_key(t[q], t[(q + 1) % 3]));
+    for (std::size_t i = 0; i + 1 < ab.size(); ++i) {
+      on_cut.insert(edge_key(ab[i], ab[i + 1]));
+      on_cut.insert(edge_key(ab[i + 1], ab[i]));
+    }
+    // Which leg: the smaller sine of the angle to vA or vB (floating point;
+    // a leg point is on its leg up to rounding, at angle theta from the other).
+    const auto sine_to = [&](const Point& p, const Point& end) {
+      const double ux = end.x - cut.v.x, uy = end.y - cut.v.y, wx = p.x - cut.v.x, wy = p.y - cut.v.y;
+      return std::fabs(ux * wy - uy * wx) / (std::hypot(ux, uy) * std::hypot(wx, wy));
+    };
+    for (const auto& t : wedge.triangles) {
+      out.triangles.push_back(t);
+      for (int q = 0; q < 3; ++q) {
+        const Point& p = t[q];
+        const Point& r = t[(q + 1) % 3];
+        if (directed.count(edge_key(r, p)) != 0 || on_cut.count(edge_key(p, r)) != 0) continue;
+        const Point probe = p == cut.v ? r : p;
+        const bool in_leg = sine_to(probe, cut.a) < sine_to(probe, cut.b);
+        out.ring_pieces.push_back(
+            {p, r, edge_of_segment[in_leg ? reduced.in_segment[k] : reduced.out_segment[k]]});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace nicemesh::regions

@@ -1,0 +1,161 @@
+// The acute cut (acute_cut.hpp): which vertices are cut, how large the cut
+// is, and that the reduced domain is a valid domain whose area is the input's
+// minus the cut triangles.
+#include "regions/acute_cut.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "domain/boundary.hpp"
+#include "domain/valid_domain.hpp"
+#include "geometry/predicates.hpp"
+#include "support/mesh_verdict.hpp"
+
+namespace nicemesh::regions {
+namespace {
+
+double ring_area(const detail::ValidDomain& d, const detail::Ring& r) {
+  double a = 0;
+  for (std::size_t k = 0; k < r.vertices.size(); ++k) {
+    const Point& p = d.points[r.vertices[k]];
+    const Point& q = d.points[r.vertices[(k + 1) % r.vertices.size()]];
+    a += p.x * q.y - q.x * p.y;
+  }
+  return 0.5 * a;  // positive for the outer ring, negative for holes (domain on the left)
+}
+
+double domain_area(const detail::ValidDomain& d) {
+  double a = 0;
+  for (const auto& r : d.rings) a += ring_area(d, r);
+  return a;
+}
+
+double triangle_area(const Point& a, const Point& b, const Point& c) {
+  return 0.5 * std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+}
+
+// Back to a Domain, for the validator.
+Domain as_domain(const detail::ValidDomain& d) {
+  std::vector<std::vector<Point>> rings;
+  for (const auto& r : d.rings) {
+    std::vector<Point> ring;
+    for (std::uint32_t v : r.vertices) ring.push_back(d.points[v]);
+    rings.push_back(ring);
+  }
+  return Domain::from_rings(rings);
+}
+
+// A spike of 2 atan(1/30) = 3.8 degrees on a square, with a square hole:
+// the square's corners are right angles, the spike's base corners reflex,
+// so only the spike's tip is acute.
+Domain spike_domain() {
+  return Domain::from_rings(
+      {{{0, 0}, {10, 0}, {10, 4}, {40, 5}, {10, 6}, {10, 10}, {0, 10}}, {{2, 2}, {2, 4}, {4, 4}, {4, 2}}});
+}
+
+TEST(AcuteCut, CutsOnlyTheVerticesBelowTheThreshold) {
+  const detail::ValidDomain vd = detail::validate(spike_domain());
+  const detail::Boundary b(vd);
+  const auto cuts = plan_acute_cuts(b, 40.0);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_EQ(vd.points[cuts[0].vertex], (Point{40, 5}));
+  EXPECT_NEAR(cuts[0].theta_deg, 2 * std::atan(1.0 / 30) * 180 / std::numbers::pi, 1e-9);
+  // Right angles are not below 90.
+  EXPECT_EQ(plan_acute_cuts(b, 90.0).size(), 1u);
+  EXPECT_TRUE(plan_acute_cuts(b, 1.0).empty());
+}
+
+TEST(AcuteCut, LegsAreIsoscelesOnTheEdgesAndWithinTheirShares) {
+  const detail::ValidDomain vd = detail::validate(spike_domain());
+  const detail::Boundary b(vd);
+  const AcuteCut cut = plan_acute_cuts(b, 40.0).at(0);
+  const Point prev = b.vertices[b.edges[b.prev_edge[cut.vertex]].a];
+  const Point next = b.vertices[b.edges[b.next_edge[cut.vertex]].b];
+  // A on the incoming edge, B on the outgoing one, exactly (integer input).
+  EXPECT_TRUE(geometry::on_segment(cut.a, prev, cut.v));
+  EXPECT_TRUE(geometry::on_segment(cut.b, cut.v, next));
+  const double la = std::hypot(cut.a.x - cut.v.x, cut.a.y - cut.v.y);
+  const double lb = std::hypot(cut.b.x - cut.v.x, cut.b.y - cut.v.y);
+  EXPECT_NEAR(la / lb, 1.0, 2e-3);
+  // The legs take at most 0.3 of each edge (both edges are about 30 long;
+  // the nearest other edge, the square's side x = 10, is 30 away).
+  const double edge = std::hypot(prev.x - cut.v.x, prev.y - cut.v.y);
+  EXPECT_LE(la, 0.3 * edge * (1 + 1e-3));
+  EXPECT_GE(la, 0.3 * edge * (1 - 1e-3));
+}
+
+TEST(AcuteCut, ClearanceLimitsTheCutNearOtherEdges) {
+  // A 20-degree tip at the origin with a hole 1 unit in front of it: the
+  // legs stay within 0.45 of the clearance, far below 0.3 of the edges.
+  const double t = std::tan(10.0 * std::numbers::pi / 180);
+  const Domain d = Domain::from_rings(
+      {{{0, 0}, {100, -100 * t}, {100, 100 * t}}, {{1, -0.05}, {1, 0.05}, {1.1, 0.05}, {1.1, -0.05}}});
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary b(vd);
+  const auto cuts = plan_acute_cuts(b, 40.0);
+  ASSERT_EQ(cuts.size(), 1u);
+  const double la = std::hypot(cuts[0].a.x, cuts[0].a.y);
+  EXPECT_LE(la, 0.45 * 1.0 * (1 + 1e-3));
+  EXPECT_GE(la, 0.45 * 1.0 * (1 - 1e-3));
+}
+
+TEST(AcuteCut, ReducedDomainIsValidAndLosesExactlyTheCutTriangles) {
+  // Every corner of this triangle is acute (61, 46 and 73 degrees): three
+  // cuts, two on each edge; the hole's corners are reflex on the domain's
+  // side (315, 270, 315).
+  const Domain d = Domain::from_rings({{{0, 0}, {10, 1}, {3, 7}}, {{3, 2}, {4, 3}, {5, 2}}});
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary b(vd);
+  const auto cuts = plan_acute_cuts(b, 90.0);
+  ASSERT_EQ(cuts.size(), 3u);
+  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
+  ASSERT_EQ(reduced.cut_segment.size(), cuts.size());
+  EXPECT_EQ(reduced.domain.points.size(), vd.points.size() + cuts.size());
+  EXPECT_EQ(reduced.domain.segments.size(), vd.segments.size() + cuts.size());
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const Segment& ab = reduced.domain.segments[reduced.cut_segment[k]];
+    EXPECT_EQ(reduced.domain.points[ab.a], cuts[k].a);
+    EXPECT_EQ(reduced.domain.points[ab.b], cuts[k].b);
+    EXPECT_EQ(reduced.domain.segments[reduced.in_segment[k]].b, ab.a);
+    EXPECT_EQ(reduced.domain.segments[reduced.out_segment[k]].a, ab.b);
+  }
+  // The validator accepts the reduced rings (simple, holes inside, no
+  // crossings): the cut triangles held no other boundary point.
+  EXPECT_NO_THROW(detail::validate(as_domain(reduced.domain)));
+  double cut_area = 0;
+  for (const AcuteCut& c : cuts) cut_area += triangle_area(c.v, c.a, c.b);
+  EXPECT_NEAR(domain_area(reduced.domain), domain_area(vd) - cut_area, 1e-9 * domain_area(vd));
+}
+
+// Through the whole pipeline: spikes of 0.5 to 30 degrees on a square with a
+// hole mesh, pass the exact checker, and the tip is a corner of exactly one
+// triangle, whose angle there is the input angle (issue 3, item 3: a sharp
+// angle stays in one triangle and does not spread).
+TEST(AcuteCut, SpikeTipStaysInOneTriangle) {
+  for (double theta : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0}) {
+    const double w = 30 * std::tan(theta / 2 * std::numbers::pi / 180);
+    const Point tip{40, 5};
+    const Domain d = Domain::from_rings({{{0, 0}, {10, 0}, {10, 5 - w}, tip, {10, 5 + w}, {10, 10}, {0, 10}},
+                                         {{2, 2}, {2, 4}, {4, 4}, {4, 2}}});
+    const Result r = mesh(d);
+    EXPECT_EQ(testsupport::mesh_problems(d, r, {std::min(20.0, theta) - 1e-9, 90.0 + 2e-7, false}), "")
+        << "theta " << theta;
+    int at_tip = 0;
+    for (const auto& t : r.mesh.triangles)
+      for (int q = 0; q < 3; ++q) {
+        if (!(r.mesh.vertices[t[q]] == tip)) continue;
+        ++at_tip;
+        const double angle =
+            geometry::angle_deg(tip, r.mesh.vertices[t[(q + 1) % 3]], r.mesh.vertices[t[(q + 2) % 3]]);
+        EXPECT_NEAR(angle, theta, 1e-6) << "theta " << theta;
+      }
+    EXPECT_EQ(at_tip, 1) << "theta " << theta;
+  }
+}
+
+}  // namespace
+}  // namespace nicemesh::regions
