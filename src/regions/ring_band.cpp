@@ -52,10 +52,40 @@ Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y +
 // band judges them within G2's tolerance (geometry/predicates.hpp).
 constexpr auto kRightAngles = geometry::RightAngles::within_tolerance;
 
-// The program's score of a triangle: its smallest angle, -1 if it is not
-// counter-clockwise and non-obtuse (exact, within the tolerance).
-float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1) {
-  return static_cast<float>(geometry::nice_min_angle(a, b, c, skip, kRightAngles));
+// A floating-point filter in front of the exact test: clockwise, or a
+// corner whose cosine is below -1e-8 (more than 5e-7 degrees beyond 90,
+// far outside G2's tolerance of 1e-7 degrees), with margins that dwarf the
+// rounding of the products. Most candidate triangles of the program fail
+// here.
+bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
+  const double abx = b.x - a.x, aby = b.y - a.y, bcx = c.x - b.x, bcy = c.y - b.y, cax = a.x - c.x,
+               cay = a.y - c.y;
+  const double ab2 = abx * abx + aby * aby, bc2 = bcx * bcx + bcy * bcy, ca2 = cax * cax + cay * cay;
+  const double cross = abx * (-cay) - aby * (-cax);  // (b - a) x (c - a)
+  if (cross < 0 && cross * cross > 1e-20 * ab2 * ca2) return true;
+  // Corner dots: at a, (b - a).(c - a) = -(ab . ca); similarly at b and c.
+  const double da = -(abx * cax + aby * cay), db = -(abx * bcx + aby * bcy), dc = -(bcx * cax + bcy * cay);
+  return (da < 0 && da * da > 1e-16 * ab2 * ca2) || (db < 0 && db * db > 1e-16 * ab2 * bc2) ||
+         (dc < 0 && dc * dc > 1e-16 * bc2 * ca2);
+}
+
+// The program's score of a triangle: its smallest angle (the corner `skip`
+// left out), -1 if it is not counter-clockwise and non-obtuse (exact, within
+// the tolerance). A triangle whose smallest angle is at most `floor` cannot
+// raise a state the program already reached with `floor`, so it scores -1
+// before the exact tests, which cost most of the program's time; the
+// choices are the same as without the floor.
+float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1,
+                     float floor = kUnreached) {
+  if (certainly_not_nice(a, b, c)) return kUnreached;
+  const double x = geometry::angle_deg(a, b, c), y = geometry::angle_deg(b, c, a);
+  const double angles[3] = {x, y, 180.0 - x - y};
+  double m = 180;
+  for (int i = 0; i < 3; ++i)
+    if (i != skip) m = std::min(m, angles[i]);
+  const auto score = static_cast<float>(m);
+  if (score <= floor || !geometry::nice_triangle(a, b, c, kRightAngles)) return kUnreached;
+  return score;
 }
 
 struct UpperPoint {
@@ -152,10 +182,12 @@ class RingBand {
     return upper_[static_cast<std::size_t>(x % m_)].pos + S_ * (x / m_ - 1);
   }
   bool covers_reflex(std::uint32_t node, const Point& a, const Point& b, const Point& c) const;
-  float upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
-                   std::vector<std::array<Point, 3>>* out) const;
+  // The score of a step (the smallest angle of its triangles, -1 if one is
+  // not nice or none can score above `floor`); `out` gets the triangles.
+  float upper_step(std::uint32_t node, std::int64_t x, std::int64_t y, std::vector<std::array<Point, 3>>* out,
+                   float floor = kUnreached) const;
   float lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
-                   std::vector<std::array<Point, 3>>* out) const;
+                   std::vector<std::array<Point, 3>>* out, float floor = kUnreached) const;
   float solve(std::int64_t x0, bool keep_back);
   // Index of state (lower node k, upper point x) in value_ / back_; x must
   // lie in node k's window.
@@ -743,7 +775,7 @@ bool RingBand::covers_reflex(std::uint32_t node, const Point& a, const Point& b,
 }
 
 float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
-                           std::vector<std::array<Point, 3>>* out) const {
+                           std::vector<std::array<Point, 3>>* out, float floor) const {
   const UpperPoint& u = up(x);
   const UpperPoint& w = up(y);
   const Point& L = lower_[node].p;
@@ -757,7 +789,8 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
     const UpperPoint& c = up(nm);
     std::int64_t nm2 = next_mandatory(nm);
     // A cut passes both visits of a fan vertex when it uses no ring point.
-    if (c.cuttable && u.fan < 0 && w.fan < 0 && nm2 < y && up(nm2).vertex == c.vertex) nm2 = next_mandatory(nm2);
+    if (c.cuttable && u.fan < 0 && w.fan < 0 && nm2 < y && up(nm2).vertex == c.vertex)
+      nm2 = next_mandatory(nm2);
     if (nm2 < y) return kUnreached;
     if (c.cuttable && u.fan < 0 && w.fan < 0)
       cut = nm;
@@ -771,11 +804,11 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   }
   const double reach = opt_.max_reach * lower_[node].g;
   if (farther_than(u.p, w.p, reach)) return kUnreached;
-  float s = triangle_score(u.p, w.p, L);
+  float s = triangle_score(u.p, w.p, L, -1, floor);
   if (s < 0 || covers_reflex(node, u.p, w.p, L)) return kUnreached;
   if (cut >= 0) {
     const Point& v = up(cut).p;
-    s = std::min(s, triangle_score(u.p, v, w.p, 1));
+    s = std::min(s, triangle_score(u.p, v, w.p, 1, floor));
     if (s < 0) return kUnreached;
     if (out) out->push_back({u.p, v, w.p});
   }
@@ -786,7 +819,7 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   const std::int32_t fan_vertex = cap >= 0 ? cap : (u.fan >= 0 && u.fan == w.fan ? u.fan : -1);
   if (fan_vertex >= 0) {
     const Point& v = b_.vertices[static_cast<std::uint32_t>(fan_vertex)];
-    s = std::min(s, triangle_score(v, w.p, u.p));
+    s = std::min(s, triangle_score(v, w.p, u.p, -1, floor));
     if (s < 0) return kUnreached;
     if (out) out->push_back({v, w.p, u.p});
   }
@@ -795,12 +828,12 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
 }
 
 float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
-                           std::vector<std::array<Point, 3>>* out) const {
+                           std::vector<std::array<Point, 3>>* out, float floor) const {
   const Point& U = up(x).p;
   const Point& a = lower_[node].p;
   const Point& c = lower_[mv.to].p;
   if (farther_than(a, U, opt_.max_reach * lower_[node].g)) return kUnreached;
-  float s = std::min(mv.extra, triangle_score(a, U, c));
+  float s = std::min(mv.extra, triangle_score(a, U, c, -1, floor));
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
     out->push_back({a, U, c});
@@ -857,7 +890,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
         const std::int64_t iy = at(k, y);
         const float cur = value_[static_cast<std::size_t>(iy)];
         if (cur >= v) continue;
-        const float s = std::min(v, upper_step(node, x, y, nullptr));
+        const float s = std::min(v, upper_step(node, x, y, nullptr, cur));
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
           if (keep_back)
@@ -872,7 +905,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
         if (it < 0) continue;
         const float cur = value_[static_cast<std::size_t>(it)];
         if (cur >= std::min(v, mv.extra)) continue;
-        const float s = std::min(v, lower_step(node, mv, x, nullptr));
+        const float s = std::min(v, lower_step(node, mv, x, nullptr, cur));
         if (s > cur) {
           value_[static_cast<std::size_t>(it)] = s;
           if (keep_back)
