@@ -21,8 +21,12 @@ namespace {
 // moderate property domains and square_with_crack.txt's triangles: 1
 // generation 360 / 22 / 1,066; 3 generations 390 / 26 / 1,123; with 6, 390
 // / 28 / 1,241 and with 20, 391 / 29 / 1,804 (the crawl along the crack's
-// slit; these two before later splits inherited the generation).
-constexpr int kToothGenerations = 3;
+// slit; these two before later splits inherited the generation). Measured
+// again with the acute cut, 3 -> 6 -> 12 generations: 200 moderate domains
+// (seed 1000) 160 / 164 / 164, 140 of every family (seed 7000) 35 / 38 /
+// 40, the census 413 of 429 throughout; square_with_crack.txt has 1,123
+// triangles with 3 and 1,495 with 12; cdt/gh_issue.txt meshes with 12.
+constexpr int kToothGenerations = 12;
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;
