@@ -6,6 +6,9 @@
 //   - edge band: a trapezoid whose top edge rises at theta (0 to 45 degrees
 //     by 0.5, the h/v reduction covers the other directions) at four offsets
 //     of the edge against the cell grid;
+//   - edge band across size changes: the same trapezoids with a small hole
+//     under the edge's left part, so the cells along the edge grade 2:1
+//     (g/2, g, 2g neighbours; 0 to 45 degrees by 0.5, two offsets);
 //   - vertex: a vertex of interior angle theta (1 to 359 degrees) with both
 //     edges slanted, at two rotations: the triangle v A B for theta < 180,
 //     a box with the wedge cut out for theta > 180.
@@ -34,8 +37,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them).
-constexpr int kEdgeFloor = 355;   // of 364
-constexpr int kVertexFloor = 49;  // of 56
+constexpr int kEdgeFloor = 355;        // of 364
+constexpr int kVertexFloor = 49;       // of 56
+constexpr int kSizeChangeFloor = 174;  // of 182
 
 struct Row {
   std::string name;
@@ -46,9 +50,10 @@ struct Row {
 
 // Meshes one configuration and files the outcome in `row`; a bad mesh adds
 // a test failure.
-void run_case(Row& row, const std::string& name, const std::vector<Point>& ring, double input_angle) {
+void run_case(Row& row, const std::string& name, const std::vector<std::vector<Point>>& rings,
+              double input_angle) {
   ++row.cases;
-  const Domain domain = Domain::from_rings({ring});
+  const Domain domain = Domain::from_rings(rings);
   Result result;
   try {
     result = mesh(domain);
@@ -138,12 +143,41 @@ TEST(GeneralCensus, EdgeDirections) {
       for (double offset : {0.0, 0.13, 0.37, 0.71}) {
         const double theta = half / 2.0;
         run_case(row, "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset),
-                 edge_case(theta, offset), 90.0 - theta);
+                 {edge_case(theta, offset)}, 90.0 - theta);
       }
     rows.push_back(row);
   }
   print_table(rows);
   EXPECT_GE(total_meshed(rows), kEdgeFloor);
+}
+
+// The edge band across changes of the cell size along the edge (issue 3,
+// item 5: neighbour sizes g/2, g, 2g). The trapezoid of EdgeDirections with
+// a small square hole (side 0.25) 1.2 below the top edge's left part: the
+// split rules refine around the hole, so the cells along the edge grade
+// from about a quarter of the hole's distance up to the trapezoid's size,
+// with a 2:1 step wherever the balanced tree changes level.
+TEST(GeneralCensus, EdgeDirectionsAcrossSizeChanges) {
+  std::vector<Row> rows;
+  for (int lo = 0; lo < 45; lo += 15) {
+    Row row;
+    row.name = "edge band, 2:1 size changes, theta " + std::to_string(lo) + "-" + std::to_string(lo + 15);
+    for (int half = 2 * lo; half < 2 * (lo + 15) + (lo + 15 == 45 ? 1 : 0); ++half)
+      for (double offset : {0.0, 0.37}) {
+        const double theta = half / 2.0;
+        const std::vector<Point> outer = edge_case(theta, offset);
+        // Below the top edge at x = 2 (y = h0 + 2 tan theta), 1.2 down.
+        const double top = outer[3].y + 2.0 * std::tan(theta * kPi / 180.0);
+        const double cy = top - 1.2, h = 0.125;
+        const std::vector<Point> hole{{2 - h, cy - h}, {2 - h, cy + h}, {2 + h, cy + h}, {2 + h, cy - h}};
+        run_case(row,
+                 "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset) + " with hole",
+                 {outer, hole}, 90.0 - theta);
+      }
+    rows.push_back(row);
+  }
+  print_table(rows);
+  EXPECT_GE(total_meshed(rows), kSizeChangeFloor);
 }
 
 TEST(GeneralCensus, VertexAngles) {
@@ -161,7 +195,7 @@ TEST(GeneralCensus, VertexAngles) {
     for (double theta : thetas)
       for (double phi : {7.0, 31.0})
         run_case(row, "vertex theta " + std::to_string(theta) + " phi " + std::to_string(phi),
-                 vertex_case(theta, phi), theta);
+                 {vertex_case(theta, phi)}, theta);
     rows.push_back(row);
   }
   print_table(rows);
@@ -181,7 +215,7 @@ TEST(GeneralCensus, RotatedSquaresMesh) {
       const double a = (alpha + 90.0 * k) * kPi / 180.0;
       ring.push_back({10 * std::cos(a), 10 * std::sin(a)});
     }
-    run_case(row, "square rotated by " + std::to_string(alpha), ring, 90.0);
+    run_case(row, "square rotated by " + std::to_string(alpha), {ring}, 90.0);
   }
   print_table({row});
   EXPECT_EQ(row.meshed, row.cases) << row.first_refusal;
