@@ -75,17 +75,18 @@ ReducedDomain cut_acute_vertices(const detail::ValidDomain& vd, const std::vecto
   for (const AcuteCut& cut : cuts) {
     const std::uint32_t v = cut.vertex;
     // v's ring and its position there.
-    std::size_t ring = 0, pos = 0;
-    bool found = false;
-    for (ring = 0; ring < d.rings.size() && !found; ++ring) {
-      const auto& vs = d.rings[ring].vertices;
+    std::size_t ring = d.rings.size(), pos = 0;
+    for (std::size_t q = 0; q < d.rings.size() && ring == d.rings.size(); ++q) {
+      const auto& vs = d.rings[q].vertices;
       const auto it = std::find(vs.begin(), vs.end(), v);
-      if (it != vs.end()) {
-        pos = static_cast<std::size_t>(it - vs.begin());
-        found = true;
-        break;
-      }
+      if (it == vs.end()) continue;
+      ring = q;
+      pos = static_cast<std::size_t>(it - vs.begin());
     }
+    if (ring == d.rings.size())
+      throw MeshingError("internal: acute vertex " + std::to_string(v) + " at " +
+                             geometry::format_point(cut.v) + " is on no ring",
+                         cut.v);
     detail::Ring& r = d.rings[ring];
     const std::size_t n = r.vertices.size();
     const std::uint32_t seg_in = r.segments[(pos + n - 1) % n], seg_out = r.segments[pos];
