@@ -58,7 +58,20 @@ struct UnionFind {
 
 class Classifier {
  public:
-  Classifier(FeatureTree& ft, const ClassifyOptions& o) : ft_(ft), qt_(ft.quadtree()), opt_(o) {}
+  Classifier(FeatureTree& ft, const ClassifyOptions& o) : ft_(ft), qt_(ft.quadtree()), opt_(o) {
+    // Per edge: its clearance in cell sides (ClassifyOptions).
+    const auto& b = ft_.boundary();
+    edge_alpha_.resize(b.edges.size(), opt_.alpha);
+    for (std::uint32_t e = 0; e < b.edges.size(); ++e) {
+      if (!b.slanted(e)) continue;
+      const Point& p = b.vertices[b.edges[e].a];
+      const Point& q = b.vertices[b.edges[e].b];
+      const double ax = std::fabs(q.x - p.x), ay = std::fabs(q.y - p.y);
+      const double tangent = std::min(ax, ay) / std::max(ax, ay);  // of the angle to the nearer axis
+      edge_alpha_[e] = opt_.slanted_alpha_near_axis +
+                       (opt_.slanted_alpha_diagonal - opt_.slanted_alpha_near_axis) * tangent;
+    }
+  }
 
   Classification run();
 
@@ -95,13 +108,14 @@ class Classifier {
   bool match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
              std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split);
   // Whether the box [lo, lo + size]^2 keeps its clearance from every edge
-  // in `edges`: alpha * size from axis-parallel edges, slanted_alpha * size
-  // from slanted ones (ClassifyOptions).
+  // in `edges`: alpha * size from axis-parallel edges, from slanted ones
+  // between slanted_alpha_near_axis and slanted_alpha_diagonal * size by
+  // their slope (ClassifyOptions).
   bool clear_of_edges(std::span<const std::uint32_t> edges, const Point& lo, double size) const {
     const auto& b = ft_.boundary();
     const Point hi{lo.x + size, lo.y + size};
     for (std::uint32_t e : edges) {
-      const double need = (b.slanted(e) ? opt_.slanted_alpha : opt_.alpha) * size;
+      const double need = edge_alpha_[e] * size;
       if (detail::squared_distance_segment_box(b.vertices[b.edges[e].a], b.vertices[b.edges[e].b], lo, hi) <
           need * need)
         return false;
@@ -117,6 +131,7 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint8_t> reflex_;
+  std::vector<double> edge_alpha_;              // per boundary edge: its clearance in cell sides
   std::vector<std::uint8_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
@@ -156,7 +171,8 @@ void Classifier::classify_leaves() {
   for (std::uint32_t c : leaves_) {
     const auto& k = qt_.cells()[c].key;
     const double g = qt_.size(k);
-    bool in = ft_.centre_status(c) == CentreStatus::inside && clear_of_edges(ft_.edges_near(c), qt_.lower_left(k), g);
+    bool in = ft_.centre_status(c) == CentreStatus::inside &&
+              clear_of_edges(ft_.edges_near(c), qt_.lower_left(k), g);
     if (in) {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
@@ -178,7 +194,7 @@ void Classifier::classify_leaves() {
         const double reach = 3 * g;
         const Point ext_in{p.x + (p.x - u.x) / lin * reach, p.y + (p.y - u.y) / lin * reach};
         const Point ext_out{p.x - (w.x - p.x) / lout * reach, p.y - (w.y - p.y) / lout * reach};
-        const double av = b.slanted_vertex(v) ? opt_.slanted_alpha : opt_.alpha;
+        const double av = b.slanted_vertex(v) ? opt_.slanted_corner_alpha : opt_.alpha;
         const double a2 = av * g * av * g;
         // Band where the two continued edge bands overlap: the corner
         // rectangle between the vertex and the staircase's corner.

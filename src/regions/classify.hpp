@@ -40,13 +40,29 @@ struct Classification {
 
 struct ClassifyOptions {
   double alpha = 0.5;
-  // The clearance from slanted edges, in cell sides. The band of a slanted
-  // edge is triangulated by ring_band's program, which finds a non-obtuse
-  // band more often where the band is thinner: on 200 moderate property
-  // domains (c = 20) 0.5 meshes 41, 0.4 meshes 60 (seeds 1000-1199), and
-  // 35 against 48 (seeds 3000-3199); 0.35 and 0.45 mesh fewer. Edges along
-  // an axis keep alpha, so rectilinear domains mesh as before.
-  double slanted_alpha = 0.4;
+  // The clearance from a slanted edge, in cell sides: from
+  // slanted_alpha_near_axis for an edge almost along an axis to
+  // slanted_alpha_diagonal at 45 degrees, linear in the tangent of the
+  // edge's angle to the nearer axis. The band of a slanted edge is
+  // triangulated by ring_band's program, which finds a non-obtuse band more
+  // often where the band is thinner: with one clearance for every slope and
+  // c = 20, 0.5 meshed 41 and 0.4 60 of 200 moderate domains (seeds
+  // 1000-1199); 0.35 and 0.45 fewer. A slope-dependent clearance was
+  // measured later (200 moderate from seed 1000 / 140 of every family from
+  // seed 7000 / the general census of 611 / files of ../shared/data):
+  // 0.4 -> 0.4 164 / 40 / 587 / 24; 0.5 -> 0.35 173 / 45 / 591 / 23;
+  // 0.5 -> 0.3 171 / 41 / 589 / 23; 0.7 -> 0.3 176 / 53 / 601 / 26. The
+  // last fails the thin channels of 0.5 and 1 degree spikes and
+  // square_with_crack.txt, the two before lose a CG:SHOP simple polygon,
+  // so the default stays at 0.4 for every slope until the band handles
+  // those. Edges along an axis keep alpha, so rectilinear domains mesh as
+  // before.
+  double slanted_alpha_near_axis = 0.4;
+  double slanted_alpha_diagonal = 0.4;
+  // At a reflex vertex with a slanted edge, the clearance from the two
+  // edges continued through the vertex into the domain (the single slanted
+  // clearance before the slope-dependent one).
+  double slanted_corner_alpha = 0.4;
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
