@@ -1,5 +1,5 @@
 // Acute input vertices, cut off before the quadtree is built (paper section
-// 6.1, Lemmas 6.1-6.6).
+// 6.1).
 //
 // At an acute vertex v the two edges meet at theta < 90 degrees, so no
 // staircase of interior cells reaches into the wedge and the boundary band
@@ -22,10 +22,12 @@
 //   - otherwise as large as allowed: the wedge's mesh has m^2 triangles for
 //     m intervals on AB whatever theta, while the channel beyond AB costs
 //     cells in proportion to its length over its width.
-// These are the non-small-cut and constant-clearance conditions of Lemma 6.1
-// in the form that the reduced domain needs: AB is at distance >= s cos(theta
-// / 2) from v and its clearance from the other features is a constant share
-// of v's.
+// This is our form of the paper's non-small-cut and constant-clearance
+// conditions for the reduced domain: AB is at distance s cos(theta / 2)
+// from v, and its clearance from the other features is a constant share of
+// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 40
+// degrees); why not every acute one: see the README's General engine
+// section.
 #pragma once
 
 #include <cstdint>
