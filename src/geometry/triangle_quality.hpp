@@ -29,15 +29,22 @@ inline bool nice_triangle(const Point& a, const Point& b, const Point& c,
 // obtuse angle (both exact; right angles judged by `mode`), else -1. `skip` (0, 1, 2 for a, b, c) names a
 // corner whose angle does not count, e.g. an input angle kept whole (G3
 // bounds it by the input angle itself).
-inline double nice_min_angle(const Point& a, const Point& b, const Point& c, int skip = -1,
-                             RightAngles mode = RightAngles::exact) {
-  if (!nice_triangle(a, b, c, mode)) return -1;
+// Smallest angle (degrees, floating point) of (a, b, c), the corner `skip`
+// (0, 1, 2 for a, b, c; -1: none) left out. No orientation or right-angle
+// test.
+inline double min_angle_deg(const Point& a, const Point& b, const Point& c, int skip = -1) {
   const double x = angle_deg(a, b, c), y = angle_deg(b, c, a);
   const double angles[3] = {x, y, 180.0 - x - y};
   double m = 180;
   for (int i = 0; i < 3; ++i)
     if (i != skip) m = std::min(m, angles[i]);
   return m;
+}
+
+inline double nice_min_angle(const Point& a, const Point& b, const Point& c, int skip = -1,
+                             RightAngles mode = RightAngles::exact) {
+  if (!nice_triangle(a, b, c, mode)) return -1;
+  return min_angle_deg(a, b, c, skip);
 }
 
 }  // namespace nicemesh::geometry

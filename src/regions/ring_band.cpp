@@ -56,7 +56,9 @@ constexpr auto kRightAngles = geometry::RightAngles::within_tolerance;
 // corner whose cosine is below -1e-8 (more than 5e-7 degrees beyond 90,
 // far outside G2's tolerance of 1e-7 degrees), with margins that dwarf the
 // rounding of the products. Most candidate triangles of the program fail
-// here.
+// here. Only where squared lengths underflow could it reject a nice
+// triangle; that loses a candidate, never correctness (every band is
+// verified exactly before it is used).
 bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
   const double abx = b.x - a.x, aby = b.y - a.y, bcx = c.x - b.x, bcy = c.y - b.y, cax = a.x - c.x,
                cay = a.y - c.y;
@@ -78,12 +80,7 @@ bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
 float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1,
                      float floor = kUnreached) {
   if (certainly_not_nice(a, b, c)) return kUnreached;
-  const double x = geometry::angle_deg(a, b, c), y = geometry::angle_deg(b, c, a);
-  const double angles[3] = {x, y, 180.0 - x - y};
-  double m = 180;
-  for (int i = 0; i < 3; ++i)
-    if (i != skip) m = std::min(m, angles[i]);
-  const auto score = static_cast<float>(m);
+  const auto score = static_cast<float>(geometry::min_angle_deg(a, b, c, skip));
   if (score <= floor || !geometry::nice_triangle(a, b, c, kRightAngles)) return kUnreached;
   return score;
 }

@@ -134,19 +134,30 @@ int total_meshed(const std::vector<Row>& rows) {
   return n;
 }
 
-TEST(GeneralCensus, EdgeDirections) {
+// Edge-band rows: theta from 0 to 45 by 0.5 degrees in groups of `width`
+// degrees, at each offset; `rings(theta, offset)` builds the domain.
+template <class Rings>
+std::vector<Row> edge_rows(const std::string& label, int width, const std::vector<double>& offsets,
+                           const std::string& suffix, Rings rings) {
   std::vector<Row> rows;
-  for (int lo = 0; lo < 45; lo += 5) {
+  for (int lo = 0; lo < 45; lo += width) {
     Row row;
-    row.name = "edge band, theta " + std::to_string(lo) + "-" + std::to_string(lo + 5);
-    for (int half = 2 * lo; half < 2 * (lo + 5) + (lo + 5 == 45 ? 1 : 0); ++half)
-      for (double offset : {0.0, 0.13, 0.37, 0.71}) {
+    row.name = label + std::to_string(lo) + "-" + std::to_string(lo + width);
+    for (int half = 2 * lo; half < 2 * (lo + width) + (lo + width == 45 ? 1 : 0); ++half)
+      for (double offset : offsets) {
         const double theta = half / 2.0;
-        run_case(row, "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset),
-                 {edge_case(theta, offset)}, 90.0 - theta);
+        run_case(row, "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset) + suffix,
+                 rings(theta, offset), 90.0 - theta);
       }
     rows.push_back(row);
   }
+  return rows;
+}
+
+TEST(GeneralCensus, EdgeDirections) {
+  const std::vector<Row> rows = edge_rows(
+      "edge band, theta ", 5, {0.0, 0.13, 0.37, 0.71}, "",
+      [](double theta, double offset) { return std::vector<std::vector<Point>>{edge_case(theta, offset)}; });
   print_table(rows);
   EXPECT_GE(total_meshed(rows), kEdgeFloor);
 }
@@ -158,24 +169,15 @@ TEST(GeneralCensus, EdgeDirections) {
 // from about a quarter of the hole's distance up to the trapezoid's size,
 // with a 2:1 step wherever the balanced tree changes level.
 TEST(GeneralCensus, EdgeDirectionsAcrossSizeChanges) {
-  std::vector<Row> rows;
-  for (int lo = 0; lo < 45; lo += 15) {
-    Row row;
-    row.name = "edge band, 2:1 size changes, theta " + std::to_string(lo) + "-" + std::to_string(lo + 15);
-    for (int half = 2 * lo; half < 2 * (lo + 15) + (lo + 15 == 45 ? 1 : 0); ++half)
-      for (double offset : {0.0, 0.37}) {
-        const double theta = half / 2.0;
+  const std::vector<Row> rows = edge_rows(
+      "edge band, 2:1 size changes, theta ", 15, {0.0, 0.37}, " with hole", [](double theta, double offset) {
         const std::vector<Point> outer = edge_case(theta, offset);
         // Below the top edge at x = 2 (y = h0 + 2 tan theta), 1.2 down.
         const double top = outer[3].y + 2.0 * std::tan(theta * kPi / 180.0);
         const double cy = top - 1.2, h = 0.125;
         const std::vector<Point> hole{{2 - h, cy - h}, {2 - h, cy + h}, {2 + h, cy + h}, {2 + h, cy - h}};
-        run_case(row,
-                 "edge theta " + std::to_string(theta) + " offset " + std::to_string(offset) + " with hole",
-                 {outer, hole}, 90.0 - theta);
-      }
-    rows.push_back(row);
-  }
+        return std::vector<std::vector<Point>>{outer, hole};
+      });
   print_table(rows);
   EXPECT_GE(total_meshed(rows), kSizeChangeFloor);
 }
