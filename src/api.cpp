@@ -144,7 +144,10 @@ Result mesh(const Domain& domain, const Options& options) {
                                              result.mesh.vertices[t[(q + 2) % 3]]);
         double bound = kMinAngleGuarantee;
         const auto it = input_angle.find(geometry::key_of(o));
-        if (it != input_angle.end()) bound = std::min(bound, it->second - 1e-9);
+        // The corner of an uncut input angle reappears recomputed from
+        // rounded Steiner points on its legs (offset by 1e6, features of
+        // 10: about 1e-8 degrees off); allow G2's 1e-7.
+        if (it != input_angle.end()) bound = std::min(bound, it->second - geometry::kRightAngleToleranceDeg);
         if (a < bound)
           throw MeshingError("could not keep every angle >= " + std::to_string(kMinAngleGuarantee) +
                                  " degrees: an angle of " + std::to_string(a) + " at " + format_point(o),
