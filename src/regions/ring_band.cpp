@@ -33,10 +33,12 @@ constexpr double kTentScale[kTentScales] = {1.0, 0.75, 0.5};
 // Pockets (a U-shaped bay of the staircase) up to this many squares wide.
 constexpr int kPocketWidth = 6;
 // Lower nodes per staircase vertex: the vertex, a split-ear midpoint, two
-// points per tent scale, and the inner points of a pocket's bridge.
+// points per tent scale, the inner points of a pocket's bridge,
 constexpr std::size_t kTentSlot = 2;
 constexpr std::size_t kBridgeSlot = kTentSlot + 2 * kTentScales;
-constexpr std::size_t kSlots = kBridgeSlot + (kPocketWidth - 1);
+// and the centre of a square step's fan.
+constexpr std::size_t kStepSlot = kBridgeSlot + (kPocketWidth - 1);
+constexpr std::size_t kSlots = kStepSlot + 1;
 
 using geometry::format_point;
 
@@ -47,6 +49,19 @@ bool farther_than(const Point& a, const Point& b, double r) {
   return dx * dx + dy * dy > r * r;
 }
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
+
+// The end of the run of collinear staircase sides from vertex `from` of
+// chain s (indices taken modulo its size, below `end`): the next vertex
+// where the chain turns, or `from` if there is no side before `end`.
+std::size_t run_end(const std::vector<StairVertex>& s, std::size_t from, std::size_t end) {
+  auto p = [&](std::size_t j) -> const Point& { return s[j % s.size()].p; };
+  std::size_t j = from + 1;
+  if (j >= end) return from;
+  while (j + 1 < end && orient2d(p(from), p(j), p(j + 1)) == 0 &&
+         geometry::dot_sign(p(j), p(from), p(j + 1)) < 0)
+    ++j;
+  return j;
+}
 
 // Right angles on slanted edges (perpendicular feet) are rounded, so the
 // band judges them within G2's tolerance (geometry/predicates.hpp).
@@ -126,7 +141,7 @@ LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
 // copied exactly, so that its right angle at the staircase is exact.
 // Gap points need no right angle and may move to an exact point nearby.
 struct EdgeCandidate {
-  enum Kind : std::uint8_t { foot, horizontal, vertical, gap };
+  enum Kind : std::uint8_t { foot, horizontal, vertical, diagonal, gap };
   double t = 0;
   double g = 0;  // cell size there
   Kind kind = gap;
@@ -163,6 +178,20 @@ class RingBand {
   void build_lower();
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
+  // Square steps (see add_square_step): found on the cyclic staircase
+  // before the upper points, which take their ray points; their moves are
+  // added with the lower chain.
+  struct SquareStep {
+    std::size_t i = 0, c = 0, l = 0;  // stairs_ indices, c and l counted on from i (may pass n)
+    Point o;                          // the square's centre
+    double a = 0;                     // its side
+  };
+  void find_square_steps();
+  void add_square_step(std::size_t i, std::size_t l, const SquareStep& st, const std::vector<double>& P,
+                       std::vector<std::uint8_t>& has_node);
+  // Points where the ray from p along dir crosses a ring edge within reach.
+  void add_ray_candidates(std::vector<std::vector<EdgeCandidate>>& cand, const Point& p, const Point& dir,
+                          double g, double reach);
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
@@ -211,6 +240,7 @@ class RingBand {
   std::vector<LowerNode> lower_;
   std::vector<std::vector<LowerMove>> lower_moves_;
   std::vector<std::vector<std::array<Point, 3>>> fills_;
+  std::vector<SquareStep> square_steps_;
   std::vector<std::int64_t> lo_, hi_, base_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
   std::vector<float> value_;
@@ -321,7 +351,38 @@ std::vector<std::vector<EdgeCandidate>> RingBand::edge_candidates() {
       }
     }
   }
+  // Square steps turn the lower chain onto the square's diagonal
+  // (add_square_step). Its sides A O and O L meet the ring at right angles
+  // only where the lines through A, O and L normal to the diagonal (the
+  // direction from the corner to O) cross the ring, so those points are
+  // wanted too.
+  for (const SquareStep& st : square_steps_) {
+    const Point& c = stairs_.vertices[st.c % stairs_.vertices.size()].p;
+    const Point dir{st.o.x - c.x, st.o.y - c.y};
+    const double reach = 2 * opt_.max_reach * st.a;
+    for (const Point& p :
+         {stairs_.vertices[st.i].p, st.o, stairs_.vertices[st.l % stairs_.vertices.size()].p})
+      add_ray_candidates(cand, p, dir, stairs_.vertices[st.c % stairs_.vertices.size()].g, reach);
+  }
   return cand;
+}
+
+void RingBand::add_ray_candidates(std::vector<std::vector<EdgeCandidate>>& cand, const Point& p,
+                                  const Point& dir, double g, double reach) {
+  std::vector<std::uint32_t> nearby;
+  nearest_on_ring(p, &nearby);
+  const double dl = std::hypot(dir.x, dir.y);
+  for (std::uint32_t e : nearby) {
+    const Point& a = b_.vertices[b_.edges[e].a];
+    const Point& q = b_.vertices[b_.edges[e].b];
+    const double dx = q.x - a.x, dy = q.y - a.y;
+    const double den = dir.x * dy - dir.y * dx;
+    if (den == 0) continue;
+    const double ex = a.x - p.x, ey = a.y - p.y;
+    const double sr = (ex * dy - ey * dx) / den, tr = (ex * dir.y - ey * dir.x) / den;
+    if (sr > 0 && tr > 0 && tr < 1 && sr * dl <= reach)
+      cand[static_cast<std::size_t>(order_of_edge_[e])].push_back({tr, g, EdgeCandidate::diagonal, 0});
+  }
 }
 
 // Ring points around vertex v = start of ring edge k, interior angle theta:
@@ -431,7 +492,7 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
       ep.p = {x, ec.fixed};
     } else if (ec.kind == EdgeCandidate::vertical) {
       ep.p = {ec.fixed, y};
-    } else if (ec.kind == EdgeCandidate::foot || axis_edge) {
+    } else if (ec.kind == EdgeCandidate::foot || ec.kind == EdgeCandidate::diagonal || axis_edge) {
       ep.p = {x, y};
     } else {
       ep.p = geometry::point_on_segment(a, q, ec.t, std::min(1e-3, 0.01 * ec.g / len)).p;
@@ -454,6 +515,7 @@ void RingBand::build_upper() {
   if (grid_ <= 0) grid_ = 1;
   for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
     stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
+  find_square_steps();
   std::vector<std::vector<EdgeCandidate>> cand = edge_candidates();
   upper_.clear();
   for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
@@ -605,6 +667,10 @@ void RingBand::build_lower() {
   }
   fills_.clear();
   for (std::size_t i = 0; i < n; ++i) add_pocket(i, P, has_node);
+  for (const SquareStep& st : square_steps_) {
+    const std::size_t ri = (st.i + n - start) % n, rl = ri + (st.l - st.i);
+    if (rl <= n) add_square_step(ri, rl, st, P, has_node);
+  }
   // Windows of upper points per node, and the reflex ring vertices nearby.
   lo_.assign(lower_.size(), 0);
   hi_.assign(lower_.size(), -1);
@@ -638,6 +704,94 @@ void RingBand::build_lower() {
   }
 }
 
+// A square step: from staircase vertex i the staircase runs a distance a to
+// a corner c where it turns into the band (a notch, the band's angle there
+// is 90 degrees), then runs the same distance a to vertex l: two sides of a
+// square of side a that lies in the band. This is the tooth of
+// CONSTRUCTIONS.md section 1 seen from the band: where a coarse band cell
+// of side a sits beside finer interior cells, the staircase climbs a wall
+// of two small sides at its side. The lower side of such a wall faces band
+// whose only points are the ring's, all below the wall's foot, so every
+// triangle on it is obtuse at the foot, and the classifier's tooth splits
+// (a few generations) do not reach every such cell in a thin channel. The
+// move fans the half square from its centre O (right triangles of 45
+// degrees when the sides' vertices are at 0, a/2 and a; the scores reject
+// anything else) and goes i -> O -> l: the lower chain then runs along the
+// square's diagonal, like the band of a 45-degree edge. O must keep 0.75 a
+// from the ring (so the half square holds no ring point) and no other
+// staircase vertex may lie in the square. Every notch with two equal sides
+// of up to 4 cells gets the move; the program decides where it is used
+// (keeping it to squares with a mandatory vertex inside a side, where an
+// ear cannot do, meshed 174 instead of 179 of 200 moderate domains). With
+// the default clearances, 31 files of ../shared/data mesh with the steps
+// and 24 without (square_with_crack.txt among the 7: RingBandSquareStep).
+// The diagonal's sides need ring points on the normals through A, O and L
+// (edge_candidates).
+void RingBand::find_square_steps() {
+  square_steps_.clear();
+  if (!opt_.square_steps) return;
+  const std::size_t n = stairs_.vertices.size();
+  auto sp = [&](std::size_t j) -> const Point& { return stairs_.vertices[j % n].p; };
+  std::unordered_set<PointKey, geometry::PointKeyHash> on_chain;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t c = run_end(stairs_.vertices, i, i + n);
+    if (c + 1 >= i + n) continue;
+    const Point A = sp(i), C = sp(c), next = sp(c + 1);
+    if (!(A.x == C.x || A.y == C.y) || orient2d(A, C, next) >= 0) continue;
+    const double a = dist(A, C);
+    if (a > 4 * stairs_.vertices[c % n].g) continue;
+    const double len = dist(C, next);
+    const Point L{C.x + (next.x - C.x) / len * a, C.y + (next.y - C.y) / len * a};
+    std::size_t l = c + 1;
+    while (l < i + n && !(sp(l) == L) && orient2d(C, next, sp(l)) == 0 && geometry::dot_sign(sp(l), C, L) < 0)
+      ++l;
+    if (l >= i + n || !(sp(l) == L)) continue;
+    const Point O = midpoint(A, L);
+    const Foot ft = nearest_on_ring(O, nullptr);
+    const auto& ed = b_.edges[ring_edges_[ft.k]];
+    if (!(ft.d > 0.75 * a && orient2d(b_.vertices[ed.a], b_.vertices[ed.b], O) > 0)) continue;
+    on_chain.clear();
+    for (std::size_t j = i; j <= l; ++j) on_chain.insert(key_of(sp(j)));
+    bool empty = true;
+    for (const StairVertex& sv : near_stairs(O, 0.75 * a))
+      if (std::fabs(sv.p.x - O.x) <= a / 2 && std::fabs(sv.p.y - O.y) <= a / 2 &&
+          !on_chain.count(key_of(sv.p)))
+        empty = false;
+    if (empty) square_steps_.push_back({i, c, l, O, a});
+  }
+}
+
+void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& st,
+                               const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
+  const Point A = stair_[i].p, C = stairs_.vertices[st.c % stairs_.vertices.size()].p, O = st.o;
+  const double a = st.a;
+  // The fan over the chain's mandatory vertices and the optional ones at
+  // the sides' midpoints (the others stay unused); O lies right of the
+  // chain, in the band.
+  std::vector<Point> fan{A};
+  for (std::size_t j = i + 1; j <= l; ++j)
+    if (j == l || !stair_[j].optional || dist(stair_[j].p, C) == a / 2) fan.push_back(stair_[j].p);
+  std::vector<std::array<Point, 3>> tri;
+  float score = kStartScore;
+  for (std::size_t j = 0; j + 1 < fan.size(); ++j) {
+    const std::array<Point, 3> t{fan[j + 1], fan[j], O};
+    score = std::min(score, triangle_score(t[0], t[1], t[2]));
+    tri.push_back(t);
+  }
+  if (score < 0) return;
+  const std::uint32_t k = static_cast<std::uint32_t>(kSlots * i),
+                      to = k + static_cast<std::uint32_t>(kStepSlot);
+  lower_[to] = LowerNode{O, (P[i] + P[l]) / 2, stair_[i].g, -1};
+  has_node[to] = 1;
+  LowerMove first{to, score};
+  first.notch = static_cast<std::int32_t>(i + 1);
+  first.notch_end = static_cast<std::int32_t>(l - 1);
+  first.fill = static_cast<std::int32_t>(fills_.size());
+  fills_.push_back(std::move(tri));
+  lower_moves_[k].push_back(first);
+  lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * l)));
+}
+
 // A pocket: from staircase vertex i the staircase runs down a wall, turns
 // into the band twice (two notches) and climbs an equally tall wall to
 // vertex l, a U-shaped bay of w x h with h and w multiples of a square side
@@ -653,17 +807,9 @@ void RingBand::build_lower() {
 void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
   const std::size_t n = stair_.size() - 1;
   // Runs of collinear staircase sides from i: wall, bottom, wall.
-  auto run_end = [&](std::size_t from) {
-    std::size_t j = from + 1;
-    if (j > n) return from;
-    while (j + 1 <= n && orient2d(stair_[from].p, stair_[j].p, stair_[j + 1].p) == 0 &&
-           geometry::dot_sign(stair_[j].p, stair_[from].p, stair_[j + 1].p) < 0)
-      ++j;
-    return j;
-  };
-  const std::size_t c1 = run_end(i);
+  const std::size_t c1 = run_end(stair_, i, n + 1);
   if (c1 == i || c1 >= n) return;
-  const std::size_t c2 = run_end(c1);
+  const std::size_t c2 = run_end(stair_, c1, n + 1);
   if (c2 == c1 || c2 >= n) return;
   if (orient2d(stair_[i].p, stair_[c1].p, stair_[c2].p) >= 0) return;  // notches turn right
   if (orient2d(stair_[c1].p, stair_[c2].p, stair_[c2 + 1].p) >= 0) return;
@@ -697,6 +843,16 @@ void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vect
     auto at = [&](double a, double b) {  // lattice point, in squares from C1
       return Point{C1.x + sq * (a * along.x + b * up.x), C1.y + sq * (a * along.y + b * up.y)};
     };
+    // Every square corner on the bay's walls and bottom is a staircase
+    // vertex: the fill may not split a staircase side the interior cell
+    // beyond it does not split (squares of h / 2 in a bay whose sides are
+    // h long would).
+    bool corners = true;
+    for (int a = 0; a <= nc && corners; ++a)
+      if (!on_chain.count(key_of(at(a, 0)))) corners = false;
+    for (int b = 1; b < nr && corners; ++b)
+      if (!on_chain.count(key_of(at(0, b))) || !on_chain.count(key_of(at(nc, b)))) corners = false;
+    if (!corners) continue;
     // Bridge points: inside, away from the ring.
     bool clear = true;
     for (int a = 1; a < nc && clear; ++a) {
@@ -938,8 +1094,15 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     } else {
       const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
+      // The staircase vertices a fill leaves on the band boundary: those it
+      // uses (a square step may pass over optional ones).
+      std::unordered_set<PointKey, geometry::PointKeyHash> in_fill;
+      if (mv.fill >= 0)
+        for (const auto& t : fills_[static_cast<std::size_t>(mv.fill)])
+          for (const Point& q : t) in_fill.insert(key_of(q));
       for (std::int32_t q = std::max(mv.notch, mv.notch_end); q >= mv.notch && mv.notch >= 0; --q)
-        used_nodes.push_back(static_cast<std::uint32_t>(kSlots * static_cast<std::size_t>(q)));
+        if (mv.fill < 0 || in_fill.count(key_of(stair_[static_cast<std::size_t>(q)].p)))
+          used_nodes.push_back(static_cast<std::uint32_t>(kSlots * static_cast<std::size_t>(q)));
       used_nodes.push_back(static_cast<std::uint32_t>(pk));
     }
     k = pk;

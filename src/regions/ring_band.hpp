@@ -60,6 +60,9 @@ struct RingBandOptions {
   double fan_acute_above = 40.0;
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
+  // Square steps (ring_band.cpp, add_square_step): the fan that takes the
+  // band past a wall beside a coarse band cell. Off only to measure them.
+  bool square_steps = true;
 };
 
 // Triangulates the band of ring `ring` between the ring and its staircase.
