@@ -44,21 +44,25 @@ struct ClassifyOptions {
   // slanted_alpha_near_axis for an edge almost along an axis to
   // slanted_alpha_diagonal at 45 degrees, linear in the tangent of the
   // edge's angle to the nearer axis. The band of a slanted edge is
-  // triangulated by ring_band's program, which finds a non-obtuse band more
-  // often where the band is thinner: with one clearance for every slope and
-  // c = 20, 0.5 meshed 41 and 0.4 60 of 200 moderate domains (seeds
-  // 1000-1199); 0.35 and 0.45 fewer. A slope-dependent clearance was
-  // measured later (200 moderate from seed 1000 / 140 of every family from
-  // seed 7000 / the general census of 611 / files of ../shared/data):
-  // 0.4 -> 0.4 164 / 40 / 587 / 24; 0.5 -> 0.35 173 / 45 / 591 / 23;
-  // 0.5 -> 0.3 171 / 41 / 589 / 23; 0.7 -> 0.3 176 / 53 / 601 / 26. The
-  // last fails the thin channels of 0.5 and 1 degree spikes and
-  // square_with_crack.txt, the two before lose a CG:SHOP simple polygon,
-  // so the default stays at 0.4 for every slope until the band handles
-  // those. Edges along an axis keep alpha, so rectilinear domains mesh as
-  // before.
-  double slanted_alpha_near_axis = 0.4;
-  double slanted_alpha_diagonal = 0.4;
+  // triangulated by ring_band's program. With one clearance for every slope
+  // and c = 20, 0.5 meshed 41 and 0.4 60 of 200 moderate domains (seeds
+  // 1000-1199); 0.35 and 0.45 fewer. By slope, measured as 200 moderate
+  // domains from seed 1000 / 140 of every family from seed 7000 / the
+  // general census of 611 / files of ../shared/data that mesh:
+  //   - before ring_band's square steps: 0.4 -> 0.4 164 / 40 / 587 / 24;
+  //     0.5 -> 0.35 173 / 45 / 591 / 23; 0.7 -> 0.3 176 / 53 / 601 / 26,
+  //     but 0.7 broke the thin channels of 0.5 and 1 degree spikes and
+  //     square_with_crack.txt (a 2-cell wall beside a coarse band cell:
+  //     the square step's configuration);
+  //   - with them: 0.6 -> 0.3 179 / 64 / 601 / 31; 0.7 -> 0.3 185 / 62 /
+  //     601 / 32 (with an earlier form of their ray points: 0.4 -> 0.4
+  //     172 / 50 / 587 / 30, 0.8 -> 0.3 179 / 61 / 601 / 28). 0.7 leaves
+  //     angles of 18.4 and 14.6 degrees in the 1 and 5 degree spike
+  //     channels (AcuteCut.SpikeTipStaysInOneTriangle), so the default is
+  //     0.6 -> 0.3.
+  // Edges along an axis keep alpha, so rectilinear domains mesh as before.
+  double slanted_alpha_near_axis = 0.6;
+  double slanted_alpha_diagonal = 0.3;
   // At a reflex vertex with a slanted edge, the clearance from the two
   // edges continued through the vertex into the domain (the single slanted
   // clearance before the slope-dependent one).
