@@ -32,8 +32,14 @@ constexpr double kMinAngleGuarantee = 20.0;
 
 // Input vertices below this angle are cut off by their isosceles triangle
 // and meshed by the acute wedge (acute_cut.hpp); the others by the band's
-// vertex fans (ring_band.hpp).
-constexpr double kCutAcuteBelow = 40.0;
+// vertex fans (ring_band.hpp). With the ring band's square steps and the
+// clearance by slope, the general census meshes 601 of 611 cases with 40
+// and 608 with 50, 55, 60 and 65 (every edge case: the trapezoids' corners
+// of 45 to 47 degrees were the refused ones; 89.9 loses vertex cases);
+// 200 moderate domains 179 with 40 and 60, 140 of every family 64 / 65,
+// shared-data files 31 / 32. Before those changes, 60 had meshed 67
+// instead of 69 of 280 generated domains.
+constexpr double kCutAcuteBelow = 60.0;
 
 class StageClock {
  public:

@@ -6,7 +6,7 @@
 //
 // Knobs (environment):
 //   NICEMESH_GENERAL_MIN_OK   how many of the moderate suite's domains must
-//                             mesh (default: the floor measured today, 35)
+//                             mesh (default: the floor measured today, 36)
 //   NICEMESH_GENERAL_STRICT=1 refusals fail the moderate suite, AllFamilies
 //                             and the long run too (default: only bad meshes)
 //   NICEMESH_PROPERTY_COUNT, NICEMESH_PROPERTY_SEED   the long run:
@@ -339,9 +339,9 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
   constexpr std::uint64_t kSeeds = 40;
   std::vector<Case> cases;
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
-  // The default is the floor measured today (35 of 40, see README "Status");
+  // The default is the floor measured today (36 of 40, see README "Status");
   // the target is all of them.
-  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 35);
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 36);
   const auto tally = run_cases(cases, strict(), 20);
   const std::string summary = table(tally);
   std::printf("%s", summary.c_str());
@@ -383,9 +383,9 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
-  // The floor measured today (16 of 42; 11 before the square steps and
-  // the clearance by slope, 6 before the acute cut).
-  EXPECT_GE(sum.meshed, 16u) << summary;
+  // The floor measured today (19 of 42; 11 before the square steps, the
+  // clearance by slope and the cut below 60, 6 before the acute cut).
+  EXPECT_GE(sum.meshed, 19u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }

@@ -25,7 +25,7 @@
 // This is our form of the paper's non-small-cut and constant-clearance
 // conditions for the reduced domain: AB is at distance s cos(theta / 2)
 // from v, and its clearance from the other features is a constant share of
-// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 40
+// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 60
 // degrees); why not every acute one: see the README's General engine
 // section.
 #pragma once

@@ -37,9 +37,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them).
-constexpr int kEdgeFloor = 360;        // of 364
-constexpr int kVertexFloor = 52;       // of 56
-constexpr int kSizeChangeFloor = 180;  // of 182
+constexpr int kEdgeFloor = 364;        // of 364
+constexpr int kVertexFloor = 54;       // of 56
+constexpr int kSizeChangeFloor = 181;  // of 182
 
 struct Row {
   std::string name;
