@@ -723,8 +723,9 @@ void RingBand::build_lower() {
 // of up to 4 cells gets the move; the program decides where it is used
 // (keeping it to squares with a mandatory vertex inside a side, where an
 // ear cannot do, meshed 174 instead of 179 of 200 moderate domains). With
-// the default clearances, 31 files of ../shared/data mesh with the steps
-// and 24 without (square_with_crack.txt among the 7: RingBandSquareStep).
+// the default clearances and the cut below 40, 31 files of ../shared/data
+// mesh with the steps and 24 without (square_with_crack.txt among the 7:
+// RingBandSquareStep).
 // The diagonal's sides need ring points on the normals through A, O and L
 // (edge_candidates).
 void RingBand::find_square_steps() {

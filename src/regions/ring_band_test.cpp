@@ -31,7 +31,7 @@ Domain square_with_crack() {
 BandResult crack_band(const RingBandOptions& options) {
   const detail::ValidDomain vd = detail::validate(square_with_crack());
   const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 40.0);
+  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);  // api.cpp's kCutAcuteBelow
   const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
   const detail::Boundary boundary(reduced.domain);
   quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
