@@ -50,19 +50,6 @@ bool farther_than(const Point& a, const Point& b, double r) {
 }
 Point midpoint(const Point& a, const Point& b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 
-// The end of the run of collinear staircase sides from vertex `from` of
-// chain s (indices taken modulo its size, below `end`): the next vertex
-// where the chain turns, or `from` if there is no side before `end`.
-std::size_t run_end(const std::vector<StairVertex>& s, std::size_t from, std::size_t end) {
-  auto p = [&](std::size_t j) -> const Point& { return s[j % s.size()].p; };
-  std::size_t j = from + 1;
-  if (j >= end) return from;
-  while (j + 1 < end && orient2d(p(from), p(j), p(j + 1)) == 0 &&
-         geometry::dot_sign(p(j), p(from), p(j + 1)) < 0)
-    ++j;
-  return j;
-}
-
 // Right angles on slanted edges (perpendicular feet) are rounded, so the
 // band judges them within G2's tolerance (geometry/predicates.hpp).
 constexpr auto kRightAngles = geometry::RightAngles::within_tolerance;
@@ -189,6 +176,19 @@ class RingBand {
   void find_square_steps();
   void add_square_step(std::size_t i, std::size_t l, const SquareStep& st, const std::vector<double>& P,
                        std::vector<std::uint8_t>& has_node);
+  // next_turn_[i]: the first staircase vertex after i (stairs_ order,
+  // unwrapped: in (i, i + n]) where the staircase turns, i.e. that is not
+  // inside a straight run. One pass, so that the pockets and square steps
+  // find the end of a run in O(1) instead of walking it from every vertex.
+  void find_turns();
+  // The end of the straight run from vertex i of stair_ (rotated): the next
+  // turn, at most the last vertex n; i itself if i is the last.
+  std::size_t run_end(std::size_t i) const {
+    const std::size_t n = stairs_.vertices.size();
+    if (i >= n) return i;
+    const std::size_t o = (start_ + i) % n;
+    return std::min(i + (next_turn_[o] - o), n);
+  }
   // Points where the ray from p along dir crosses a ring edge within reach.
   void add_ray_candidates(std::vector<std::vector<EdgeCandidate>>& cand, const Point& p, const Point& dir,
                           double g, double reach);
@@ -241,6 +241,8 @@ class RingBand {
   std::vector<std::vector<LowerMove>> lower_moves_;
   std::vector<std::vector<std::array<Point, 3>>> fills_;
   std::vector<SquareStep> square_steps_;
+  std::vector<std::size_t> next_turn_;  // see find_turns
+  std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
   std::vector<std::int64_t> lo_, hi_, base_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
   std::vector<float> value_;
@@ -515,6 +517,7 @@ void RingBand::build_upper() {
   if (grid_ <= 0) grid_ = 1;
   for (std::uint32_t i = 0; i < stairs_.vertices.size(); ++i)
     stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
+  find_turns();
   find_square_steps();
   std::vector<std::vector<EdgeCandidate>> cand = edge_candidates();
   upper_.clear();
@@ -571,6 +574,7 @@ void RingBand::build_lower() {
       start = i;
     }
   }
+  start_ = start;
   stair_.clear();
   std::vector<double> pos;
   for (std::size_t i = 0; i <= n; ++i) {
@@ -728,6 +732,21 @@ void RingBand::build_lower() {
 // RingBandSquareStep).
 // The diagonal's sides need ring points on the normals through A, O and L
 // (edge_candidates).
+void RingBand::find_turns() {
+  const std::size_t n = stairs_.vertices.size();
+  auto sp = [&](std::size_t j) -> const Point& { return stairs_.vertices[j % n].p; };
+  std::vector<std::uint8_t> turn(n);
+  for (std::size_t j = 0; j < n; ++j)
+    turn[j] = !(orient2d(sp(j + n - 1), sp(j), sp(j + 1)) == 0 &&
+                geometry::dot_sign(sp(j), sp(j + n - 1), sp(j + 1)) < 0);
+  next_turn_.assign(n, 2 * n);
+  std::size_t last = 2 * n;
+  for (std::size_t k = 2 * n; k-- > 0;) {
+    if (k < n) next_turn_[k] = last;
+    if (turn[k % n]) last = k;
+  }
+}
+
 void RingBand::find_square_steps() {
   square_steps_.clear();
   if (!opt_.square_steps) return;
@@ -735,7 +754,7 @@ void RingBand::find_square_steps() {
   auto sp = [&](std::size_t j) -> const Point& { return stairs_.vertices[j % n].p; };
   std::unordered_set<PointKey, geometry::PointKeyHash> on_chain;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t c = run_end(stairs_.vertices, i, i + n);
+    const std::size_t c = next_turn_[i];
     if (c + 1 >= i + n) continue;
     const Point A = sp(i), C = sp(c), next = sp(c + 1);
     if (!(A.x == C.x || A.y == C.y) || orient2d(A, C, next) >= 0) continue;
@@ -808,9 +827,9 @@ void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& s
 void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
   const std::size_t n = stair_.size() - 1;
   // Runs of collinear staircase sides from i: wall, bottom, wall.
-  const std::size_t c1 = run_end(stair_, i, n + 1);
+  const std::size_t c1 = run_end(i);
   if (c1 == i || c1 >= n) return;
-  const std::size_t c2 = run_end(stair_, c1, n + 1);
+  const std::size_t c2 = run_end(c1);
   if (c2 == c1 || c2 >= n) return;
   if (orient2d(stair_[i].p, stair_[c1].p, stair_[c2].p) >= 0) return;  // notches turn right
   if (orient2d(stair_[c1].p, stair_[c2].p, stair_[c2 + 1].p) >= 0) return;
