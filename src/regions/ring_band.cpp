@@ -214,7 +214,11 @@ class RingBand {
                    float floor = kUnreached) const;
   float lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t x,
                    std::vector<std::array<Point, 3>>* out, float floor = kUnreached) const;
-  float solve(std::int64_t x0, bool keep_back);
+  // The program from start x0. States whose value is at most `bar` are not
+  // expanded: a path through them cannot end above `bar` (values only fall
+  // along a path), so every state that can is computed exactly as without
+  // it, and a result at most `bar` means only that this start is no better.
+  float solve(std::int64_t x0, bool keep_back, float bar = kUnreached);
   // Index of state (lower node k, upper point x) in value_ / back_; x must
   // lie in node k's window.
   std::int64_t state(std::size_t k, std::int64_t x) const { return base_[k] + (x - lo_[k]); }
@@ -1019,7 +1023,7 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   return s;
 }
 
-float RingBand::solve(std::int64_t x0, bool keep_back) {
+float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   value_.assign(static_cast<std::size_t>(base_.back()), kUnreached);
   if (keep_back) back_.assign(static_cast<std::size_t>(base_.back()), Back{});
   auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
@@ -1034,7 +1038,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
       const float v = value_[static_cast<std::size_t>(at(k, x))];
-      if (v < 0) continue;
+      if (v <= bar || v < 0) continue;
       // Upper steps within this node: up to the next mandatory point, or
       // beyond it over a cuttable vertex (both visits of a fanned one) or in
       // a cap step.
@@ -1063,7 +1067,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
         const std::int64_t iy = at(k, y);
         const float cur = value_[static_cast<std::size_t>(iy)];
         if (cur >= v) continue;
-        const float s = std::min(v, upper_step(node, x, y, nullptr, cur));
+        const float s = std::min(v, upper_step(node, x, y, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
           if (keep_back)
@@ -1078,7 +1082,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back) {
         if (it < 0) continue;
         const float cur = value_[static_cast<std::size_t>(it)];
         if (cur >= std::min(v, mv.extra)) continue;
-        const float s = std::min(v, lower_step(node, mv, x, nullptr, cur));
+        const float s = std::min(v, lower_step(node, mv, x, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(it)] = s;
           if (keep_back)
@@ -1226,8 +1230,9 @@ BandResult RingBand::run() {
     starts.resize(static_cast<std::size_t>(opt_.starts));
   float best = kUnreached;
   std::int64_t best_x = -1;
+  // Each start after the first needs to beat the best so far only.
   for (std::int64_t x0 : starts) {
-    const float s = solve(x0, false);
+    const float s = solve(x0, false, best);
     if (s > best) {
       best = s;
       best_x = x0;
@@ -1247,7 +1252,9 @@ BandResult RingBand::run() {
                            format_point(p) + ")",
                        lower_[far].p);
   }
-  solve(best_x, true);
+  // Again for the back pointers, expanding only the states that can lie on
+  // a path worth `best` (the values of those are unchanged, see solve).
+  solve(best_x, true, std::nextafter(best, kUnreached));
   return reconstruct(best_x);
 }
 
