@@ -1,9 +1,9 @@
 #include "quadtree/refine.hpp"
 
-#include "geometry/predicates.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "geometry/predicates.hpp"
 
 namespace nicemesh::quadtree {
 
@@ -75,9 +75,12 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
   const auto& ee = boundary_.edges[e];
   const auto& fe = boundary_.edges[f];
   std::uint32_t v;
-  if (ee.b == fe.a) v = ee.b;
-  else if (fe.b == ee.a) v = fe.b;
-  else return false;
+  if (ee.b == fe.a)
+    v = ee.b;
+  else if (fe.b == ee.a)
+    v = fe.b;
+  else
+    return false;
   const AcuteTip& tip = acute_tips_[v];
   if (tip.half_tan == 0) return false;  // not an acute vertex
   const Point& p = boundary_.vertices[v];
@@ -138,7 +141,7 @@ CentreStatus FeatureTree::decide(const Point& p, std::uint32_t e) const {
       return CentreStatus::outside;
     }
     return (geometry::on_segment(p, u, c) || geometry::on_segment(p, c, w)) ? CentreStatus::on_boundary
-                                                                              : CentreStatus::outside;
+                                                                            : CentreStatus::outside;
   }
   if (l1 > 0 || l2 > 0) {
     if ((l1 == 0 && geometry::on_segment(p, u, c)) || (l2 == 0 && geometry::on_segment(p, c, w)))
@@ -216,10 +219,12 @@ std::uint32_t FeatureTree::leaf_containing(const Point& p) const {
   return c;
 }
 
-bool FeatureTree::refine_vertex_blocks() {
+bool FeatureTree::refine_vertex_blocks(bool backwards) {
   bool changed = false;
   const int b = options_.vertex_block;
-  for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) {
+  const auto n = static_cast<std::uint32_t>(boundary_.vertices.size());
+  for (std::uint32_t q = 0; q < n; ++q) {
+    const std::uint32_t v = backwards ? n - 1 - q : q;
     for (;;) {
       const std::uint32_t leaf = leaf_containing(boundary_.vertices[v]);
       const CellKey k = tree.cells()[leaf].key;
@@ -264,7 +269,7 @@ void FeatureTree::refine() {
   // 2. Vertex blocks and balance, until both hold.
   for (int round = 0; round < 64; ++round) {
     const std::size_t before = tree.cells().size();
-    refine_vertex_blocks();
+    refine_vertex_blocks(round % 2 == 1);
     tree.balance();
     if (tree.cells().size() == before) {
       refined_upto_ = static_cast<std::uint32_t>(tree.cells().size());

@@ -4,13 +4,13 @@
 // the region classification needs.
 #pragma once
 
-#include "domain/boundary.hpp"
-#include "quadtree/quadtree.hpp"
-
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
+
+#include "domain/boundary.hpp"
+#include "quadtree/quadtree.hpp"
 
 namespace nicemesh::quadtree {
 
@@ -86,7 +86,7 @@ class FeatureTree {
     const double g = tree.size(k), r = options_.reach * g;
     return {p.x + g + r, p.y + g + r};
   }
-  bool refine_vertex_blocks();
+  bool refine_vertex_blocks(bool backwards);
 
   const detail::Boundary& boundary_;
   RefineOptions options_;
