@@ -269,6 +269,8 @@ void FeatureTree::refine() {
   // 2. Vertex blocks and balance, until both hold.
   for (int round = 0; round < 64; ++round) {
     const std::size_t before = tree.cells().size();
+    // Alternate directions: a block refined late must reach the blocks of
+    // the vertices before it too (src/quadtree/refine_test.cpp).
     refine_vertex_blocks(round % 2 == 1);
     tree.balance();
     if (tree.cells().size() == before) {
