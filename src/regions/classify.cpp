@@ -177,13 +177,15 @@ void Classifier::classify_leaves() {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
       for (std::uint32_t v : ft_.vertices_near(c)) {
-        if (!reflex_[v]) continue;
+        if (!reflex_[v] && !b.slanted_vertex(v)) continue;  // a convex corner of axis-parallel edges
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-        if (std::hypot(dx, dy) <
-            (b.slanted_vertex(v) ? opt_.slanted_reflex_clearance : opt_.reflex_clearance) * g)
-          in = false;
+        const double clearance = !reflex_[v]           ? opt_.slanted_convex_clearance
+                                 : b.slanted_vertex(v) ? opt_.slanted_reflex_clearance
+                                                       : opt_.reflex_clearance;
+        if (std::hypot(dx, dy) < clearance * g) in = false;
+        if (!reflex_[v]) continue;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
         // on the lines the two edge bands already use (no interior corner

@@ -1,0 +1,66 @@
+// Smooth boundaries: regular n-gons (a circle drawn with n vertices), alone
+// and with n-gon holes. Every vertex is nearly straight (180 - 360/n
+// degrees) and every edge slope occurs, at every offset against the grid,
+// so these exercise the ring band along slanted edges next to the
+// vertices that the band must join to the staircase (ClassifyOptions::
+// slanted_convex_clearance; before it, n = 64, 100, 200 and the rotated
+// 37 and 150 were refused).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nicemesh/nicemesh.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "support/mesh_verdict.hpp"
+
+namespace {
+
+using nicemesh::Point;
+
+std::vector<Point> ngon(int n, double cx, double cy, double r, double phase, bool clockwise) {
+  std::vector<Point> ring;
+  for (int i = 0; i < n; ++i) {
+    const double t = phase + 2 * std::numbers::pi * (clockwise ? -i : i) / n;
+    ring.push_back({cx + r * std::cos(t), cy + r * std::sin(t)});
+  }
+  return ring;
+}
+
+void expect_nice(const nicemesh::Domain& domain, const std::string& name) {
+  nicemesh::Result result;
+  try {
+    result = nicemesh::mesh(domain);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << name << ": " << e.what();
+    return;
+  }
+  // Every input angle is above 20 degrees, so c = 20 holds everywhere.
+  const std::string problems = nicemesh::testsupport::mesh_problems(domain, result, {});
+  EXPECT_TRUE(problems.empty()) << name << ": " << problems;
+}
+
+TEST(SmoothRings, RegularPolygonsMesh) {
+  for (int n : {16, 32, 64, 100, 200, 500})
+    expect_nice(nicemesh::Domain::from_rings({ngon(n, 0, 0, 1000, 0, false)}),
+                "circle n=" + std::to_string(n));
+}
+
+TEST(SmoothRings, RotatedPolygonsMesh) {
+  for (int n : {7, 13, 37, 150})
+    expect_nice(nicemesh::Domain::from_rings({ngon(n, 0, 0, 1000, 0.1, false)}),
+                "circle n=" + std::to_string(n) + " phase 0.1");
+}
+
+TEST(SmoothRings, PolygonWithHolesMeshes) {
+  std::vector<std::vector<Point>> rings{ngon(120, 0, 0, 1000, 0, false)};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if ((i + j) % 2 != 0) continue;
+      rings.push_back(ngon(24, -450 + 450 * i, -450 + 450 * j, 120, 0.05 * (i + 3 * j), true));
+    }
+  expect_nice(nicemesh::Domain::from_rings(rings), "120-gon with 5 24-gon holes");
+}
+
+}  // namespace
