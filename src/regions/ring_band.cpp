@@ -87,6 +87,36 @@ float triangle_score(const Point& a, const Point& b, const Point& c, int skip = 
   return score;
 }
 
+// The first tests of upper_step(node, x, y) for one (node, x) and many y,
+// with the constants of the pair computed once: the step's triangle
+// (u, w, L) (u = upper point x, w = upper point y, L the node) is refused
+// if |uw| exceeds the reach, or if it is clockwise or obtuse at u or at L
+// by a margin (the three are linear in w). A rejection here implies one by
+// upper_step (farther_than is the same test; beyond the margins the
+// cosine is below -1e-6, far beyond certainly_not_nice's -1e-8 whatever
+// the rounding), so the program's values are unchanged; it skips about
+// half of the calls, which cost most of the band's time.
+class UpperStepFilter {
+ public:
+  UpperStepFilter(const Point& u, const Point& l, double reach) : u_(u), l_(l), reach_(reach) {
+    const double ul = std::hypot(l.x - u.x, l.y - u.y);
+    margin_u_ = 1e-6 * ul * reach;
+    margin_l_ = 1e-6 * ul * (reach + ul);  // |wL| <= |wu| + |uL| within the reach
+  }
+  bool rejects(const Point& w) const {
+    if (farther_than(u_, w, reach_)) return true;
+    const double wx = w.x - u_.x, wy = w.y - u_.y, lx = l_.x - u_.x, ly = l_.y - u_.y;
+    const double at_u = wx * lx + wy * ly;                            // (w - u) . (L - u)
+    const double cross = wx * ly - wy * lx;                           // (w - u) x (L - u)
+    const double at_l = (w.x - l_.x) * (-lx) + (w.y - l_.y) * (-ly);  // (w - L) . (u - L)
+    return at_u < -margin_u_ || cross < -margin_u_ || at_l < -margin_l_;
+  }
+
+ private:
+  Point u_, l_;
+  double reach_, margin_u_ = 0, margin_l_ = 0;
+};
+
 struct UpperPoint {
   Point p;
   double pos = 0;            // arc length from the ring's first vertex
@@ -1058,6 +1088,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
+      const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g);
       for (std::int64_t y = x + 1; y <= limit; ++y) {
         const UpperPoint& uy = up(y);
         if (fan_from && uy.fan >= 0 && uy.phi - phi_from > 90 + kPhiMargin) {
@@ -1066,7 +1097,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
         }
         const std::int64_t iy = at(k, y);
         const float cur = value_[static_cast<std::size_t>(iy)];
-        if (cur >= v) continue;
+        if (cur >= v || filter.rejects(uy.p)) continue;
         const float s = std::min(v, upper_step(node, x, y, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
