@@ -225,9 +225,13 @@ class RingBand {
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
-  // Extended indices run over a few turns of the ring; the division is the
-  // program's most frequent operation, so small turns subtract instead.
-  std::int64_t wrap(std::int64_t x) const { return x < m_ ? x : (x < 2 * m_ ? x - m_ : x % m_); }
+  // Extended indices run over a few turns of the ring (the program's
+  // states lie in turns 1 and 2, the windows reach into 0 and 3); the
+  // division is the program's most frequent operation, so these subtract.
+  std::int64_t wrap(std::int64_t x) const {
+    if (x < 2 * m_) return x < m_ ? x : x - m_;
+    return x < 3 * m_ ? x - 2 * m_ : (x < 4 * m_ ? x - 3 * m_ : x % m_);
+  }
   // The next mandatory upper point after extended index x (extended).
   std::int64_t next_mandatory(std::int64_t x) const {
     const std::int64_t r = wrap(x);
