@@ -383,9 +383,10 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
-  // The floor measured today (19 of 42; 11 before the square steps, the
-  // clearance by slope and the cut below 60, 6 before the acute cut).
-  EXPECT_GE(sum.meshed, 19u) << summary;
+  // The floor measured today (22 of 42; 19 before the clearance from
+  // convex slanted vertices, 11 before the square steps, the clearance by
+  // slope and the cut below 60, 6 before the acute cut).
+  EXPECT_GE(sum.meshed, 22u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }
