@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 namespace nicemesh::bench {
@@ -34,6 +35,31 @@ std::vector<std::vector<Point>> hole_grid(int holes, bool integer) {
   return rings;
 }
 
+// A regular n-gon of radius r around (cx, cy) from angle phase, counter-
+// clockwise, or clockwise (reversed) for a hole.
+std::vector<Point> ngon(int n, double cx, double cy, double r, double phase, bool hole) {
+  std::vector<Point> ring;
+  for (int i = 0; i < n; ++i) {
+    const double t = phase + 2 * std::numbers::pi * i / n;
+    ring.push_back({cx + r * std::cos(t), cy + r * std::sin(t)});
+  }
+  if (hole) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+// Issue 3's speed domain for the general engine: a disk drawn as a
+// 4000-gon of radius 1000 with a 5 x 4 grid of 50-gon holes of radius 60
+// (5,000 vertices, every edge slanted but the few at the axes, every
+// vertex nearly straight). Each hole starts at its own angle, so no two
+// are translates on the grid.
+std::vector<std::vector<Point>> disk_grid() {
+  std::vector<std::vector<Point>> rings{ngon(4000, 0, 0, 1000, 0, false)};
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j)
+      rings.push_back(ngon(50, -560 + 280 * i, -420 + 280 * j, 60, 0.37 * i + 0.11 * j, true));
+  return rings;
+}
+
 }  // namespace
 
 Domain square_with_holes(int holes) { return Domain::from_rings(hole_grid(holes, false)); }
@@ -47,6 +73,11 @@ bool named_domain(const std::string& name, Domain& domain, std::string& descript
   if (name == "holes20-integer") {
     domain = Domain::from_rings(hole_grid(kGridHoles, true));
     description = "square 1000 x 1000 with 20 rectangular holes, coordinates rounded to integers";
+    return true;
+  }
+  if (name == "disk5000") {
+    domain = Domain::from_rings(disk_grid());
+    description = "4000-gon of radius 1000 with 20 50-gon holes of radius 60 (5,000 vertices, slanted edges)";
     return true;
   }
   return false;

@@ -2,10 +2,9 @@
 // nicemesh_bench and nicemesh_micro_bench.
 #pragma once
 
-#include <nicemesh/nicemesh.hpp>
-
 #include <cstddef>
 #include <functional>
+#include <nicemesh/nicemesh.hpp>
 #include <string>
 #include <vector>
 
@@ -19,9 +18,11 @@ namespace nicemesh::bench {
 constexpr int kGridHoles = 20;
 Domain square_with_holes(int holes = kGridHoles);
 
-// Domains by name, for --domain: "holes20" (the default above) and
+// Domains by name, for --domain: "holes20" (the default above),
 // "holes20-integer", the same grid with every coordinate rounded to an
-// integer (hole sides then lie on grid lines once cells reach side 1).
+// integer (hole sides then lie on grid lines once cells reach side 1), and
+// "disk5000", for the general engine: a 4000-gon disk with 20 50-gon holes
+// (5,000 vertices, edges in every direction).
 // Returns false for an unknown name.
 bool named_domain(const std::string& name, Domain& domain, std::string& description);
 

@@ -3,8 +3,9 @@
 // on the inputs nicemesh supports today, rectilinear domains with holes.
 //
 //   nicemesh_cgal_compare [FILE ...]       size comparison, default options
-//   nicemesh_cgal_compare --speed [--runs N] [--target T]
+//   nicemesh_cgal_compare --speed [--runs N] [--target T] [--domain NAME]
 //                                          throughput on the holes20 domain
+//                                          (or disk5000, holes20-integer)
 //
 // Size mode: every file is read with nicemesh's own reader
 // (nicemesh::io::read_domain, as the CLI does) and meshed by
@@ -314,12 +315,15 @@ MeshStats best_of(int runs, MeshFn mesh_at) {
   return best;
 }
 
-int run_speed(int runs, std::size_t target) {
+int run_speed(int runs, std::size_t target, const std::string& name) {
   nicemesh::Domain domain;
   std::string description;
-  nicemesh::bench::named_domain("holes20", domain, description);
-  std::printf("domain: holes20: %s (%zu vertices, %zu segments)\n", description.c_str(), domain.points.size(),
-              domain.segments.size());
+  if (!nicemesh::bench::named_domain(name, domain, description)) {
+    std::fprintf(stderr, "nicemesh_cgal_compare: unknown --domain '%s'\n", name.c_str());
+    return 2;
+  }
+  std::printf("domain: %s: %s (%zu vertices, %zu segments)\n", name.c_str(), description.c_str(),
+              domain.points.size(), domain.segments.size());
   const nicemesh::bench::SizeSearch found =
       nicemesh::bench::find_max_size(target, nicemesh::bench::first_guess_for(domain, target), [&](double s) {
         nicemesh::bench::Trial trial;
@@ -403,17 +407,19 @@ int run_speed(int runs, std::size_t target) {
 void usage() {
   std::fprintf(stderr,
                "usage: nicemesh_cgal_compare [FILE ...]\n"
-               "       nicemesh_cgal_compare --speed [--runs N] [--target TRIANGLES]\n"
+               "       nicemesh_cgal_compare --speed [--runs N] [--target TRIANGLES] [--domain NAME]\n"
                "  FILE ...: meshed by nicemesh (default options) and CGAL (aspect bound 0.125, no size\n"
                "  bound); default: the rectilinear CG:SHOP 2025 instances (*ortho*) and examples/*.poly.\n"
                "  --speed: the holes20 benchmark domain at the nicemesh_bench size bound H (>= 1e6\n"
-               "  triangles by default), CGAL with the same edge-length bound H.\n");
+               "  triangles by default), CGAL with the same edge-length bound H; --domain picks another\n"
+               "  of nicemesh_bench's domains (holes20-integer, disk5000).\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bool speed = false;
+  std::string domain_name = "holes20";
   int runs = 3;
   std::size_t target = 1000000;
   std::vector<std::string> files;
@@ -421,6 +427,8 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg == "--speed") {
       speed = true;
+    } else if (arg == "--domain" && i + 1 < argc) {
+      domain_name = argv[++i];
     } else if (arg == "--runs" && i + 1 < argc) {
       runs = std::atoi(argv[++i]);
       if (runs < 1) {
@@ -444,7 +452,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return speed ? run_speed(runs, target) : run_sizes(files);
+    return speed ? run_speed(runs, target, domain_name) : run_sizes(files);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "nicemesh_cgal_compare: %s\n", e.what());
     return 1;

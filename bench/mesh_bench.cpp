@@ -10,8 +10,6 @@
 // set) is per process, so a fresh child per measurement gives every run the
 // same baseline and the parent never holds a mesh. Only the nicemesh::mesh()
 // call is timed.
-#include <nicemesh/nicemesh.hpp>
-
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +23,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <nicemesh/nicemesh.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -166,7 +165,8 @@ Run run_in_child(const Domain& domain, const Options& options) {
   run.steiner_points = j["steiner_points"];
   run.min_angle_deg = j["min_angle_deg"];
   run.max_angle_deg = j["max_angle_deg"];
-  for (const auto& s : j["stages"]) run.stage_seconds.emplace_back(s[0].get<std::string>(), s[1].get<double>());
+  for (const auto& s : j["stages"])
+    run.stage_seconds.emplace_back(s[0].get<std::string>(), s[1].get<double>());
   return run;
 }
 
@@ -179,8 +179,8 @@ Options options_for(double max_size) {
 // The size search, meshing in children; prints every trial on which the
 // engine threw (the message names the ring and where).
 nicemesh::bench::SizeSearch search(const Domain& domain, std::size_t target) {
-  const nicemesh::bench::SizeSearch found = nicemesh::bench::find_max_size(
-      target, nicemesh::bench::first_guess_for(domain, target), [&](double s) {
+  const nicemesh::bench::SizeSearch found =
+      nicemesh::bench::find_max_size(target, nicemesh::bench::first_guess_for(domain, target), [&](double s) {
         nicemesh::bench::Trial trial;
         try {
           trial.triangles = run_in_child(domain, options_for(s)).triangles;
@@ -283,11 +283,12 @@ int run_sizes(const Domain& domain) {
       for (int i = 0; i < 2; ++i) runs.push_back(run_in_child(domain, options_for(found.max_size)));
     const Run& best = runs[fastest(runs)];
     std::printf("%-10zu %10.4g %10zu %10.3f %14.0f %10.1f %14.1f\n", target, found.max_size, best.triangles,
-                best.seconds, best.triangles_per_second(), 1e9 * best.seconds / static_cast<double>(best.triangles),
-                best.bytes_per_triangle());
+                best.seconds, best.triangles_per_second(),
+                1e9 * best.seconds / static_cast<double>(best.triangles), best.bytes_per_triangle());
     std::fflush(stdout);
   }
-  std::printf("\nlinear time means a constant ns/tri column (best of 3 runs; 1 run when a run takes > 5 s)\n");
+  std::printf(
+      "\nlinear time means a constant ns/tri column (best of 3 runs; 1 run when a run takes > 5 s)\n");
   return failed ? 1 : 0;
 }
 
@@ -297,6 +298,7 @@ void usage() {
                "  default: square 1000 x 1000 with 20 rectangular holes at non-dyadic\n"
                "  coordinates (--domain holes20), >= 1e6 triangles, 3 timed runs.\n"
                "  --domain holes20-integer: the same holes, coordinates rounded to integers.\n"
+               "  --domain disk5000: a 4000-gon disk with 20 50-gon holes (the general engine).\n"
                "  --sizes: ~1e5, 1e6 and 4e6 triangles, time and triangles/s each.\n");
 }
 
