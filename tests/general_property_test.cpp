@@ -339,9 +339,9 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
   constexpr std::uint64_t kSeeds = 40;
   std::vector<Case> cases;
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
-  // The default is the floor measured today (36 of 40, see README "Status");
+  // The default is the floor measured today (37 of 40, see README "Status");
   // the target is all of them.
-  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 36);
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 37);
   const auto tally = run_cases(cases, strict(), 20);
   const std::string summary = table(tally);
   std::printf("%s", summary.c_str());
@@ -361,10 +361,14 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Moderate domains that need the cap steps of ring_band (none meshes
   // before them), and spiky stars (tips of 1 to 30 degrees) that need the
   // acute cut of acute_cut.hpp (none meshes before it).
+  // Moderate 1006 and 1024 need the tooth splits at corner neighbours
+  // (classify.cpp); before them 1006 had no band beside a long wall facing
+  // a 49-degree edge and 1024 an angle of 18.4 degrees.
   const std::vector<Case> cases{{Family::moderate, 1008}, {Family::moderate, 1011}, {Family::moderate, 1032},
                                 {Family::moderate, 1065}, {Family::moderate, 1092}, {Family::spike, 5000},
                                 {Family::spike, 5010},    {Family::spike, 5011},    {Family::spike, 5014},
-                                {Family::spike, 5016},    {Family::spike, 5021}};
+                                {Family::spike, 5016},    {Family::spike, 5021},    {Family::moderate, 1006},
+                                {Family::moderate, 1024}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);
@@ -383,10 +387,11 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
-  // The floor measured today (22 of 42; 19 before the clearance from
-  // convex slanted vertices, 11 before the square steps, the clearance by
-  // slope and the cut below 60, 6 before the acute cut).
-  EXPECT_GE(sum.meshed, 22u) << summary;
+  // The floor measured today (24 of 42; 22 before the tooth splits at
+  // corner neighbours, 19 before the clearance from convex slanted
+  // vertices, 11 before the square steps, the clearance by slope and the
+  // cut below 60, 6 before the acute cut).
+  EXPECT_GE(sum.meshed, 24u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }

@@ -53,6 +53,14 @@ TEST(SmoothRings, RotatedPolygonsMesh) {
                 "circle n=" + std::to_string(n) + " phase 0.1");
 }
 
+// 5,000 vertices: the coarse band cells beside a convex staircase corner
+// that the tooth splits at corner neighbours refine (classify.cpp; an angle
+// of 14.5 degrees before them). 0.57 million triangles, about 9 s in
+// Release.
+TEST(SmoothRings, FiveThousandVerticesMesh) {
+  expect_nice(nicemesh::Domain::from_rings({ngon(5000, 0, 0, 1000, 0.1, false)}), "circle n=5000 phase 0.1");
+}
+
 TEST(SmoothRings, PolygonWithHolesMeshes) {
   std::vector<std::vector<Point>> rings{ngon(120, 0, 0, 1000, 0, false)};
   for (int i = 0; i < 3; ++i)

@@ -434,12 +434,22 @@ Classification Classifier::run() {
         if (!child_interior) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
         int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
+        auto finer_interior = [&](std::uint32_t nbr) {
+          if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
+            trigger = std::min(trigger, tooth_generation(nbr));
+        };
         for (int s = 0; s < 4; ++s) {
           qt_.side_neighbours(c, s, nb_);
-          for (std::uint32_t nbr : nb_)
-            if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
-              trigger = std::min(trigger, tooth_generation(nbr));
+          for (std::uint32_t nbr : nb_) finer_interior(nbr);
         }
+        // A finer interior leaf that touches only a corner counts too: the
+        // staircase then turns at that corner, a convex corner of the
+        // interior close to the ring, beside the coarse band cell (on
+        // circles of 5,000 vertices the band there had angles of 14
+        // degrees; tests/smooth_rings_test.cpp).
+        for (int q = 0; q < 4; ++q)
+          finer_interior(ft_.leaf_containing(
+              {lo.x + ((q & 1) != 0 ? g + g / 8 : -g / 8), lo.y + ((q >> 1) != 0 ? g + g / 8 : -g / 8)}));
         if (trigger < kToothGenerations) teeth.push_back({c, trigger});
       }
       std::vector<std::uint32_t> cells;
