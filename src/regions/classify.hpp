@@ -81,9 +81,11 @@ struct ClassifyOptions {
   // within half a cell of it, and the triangles between them had angles
   // down to 13 degrees. Regular n-gons of radius 1000
   // (tests/smooth_rings_test.cpp): without it n = 64, 100, 200 and 1000
-  // fail (16, 32 and 500 mesh); 0.75 meshes all but 64, 1.0 all of them. On 200 moderate domains (seed 1000)
-  // / 140 of every family (seed 7000) / the census of 611 / shared-data files: 0 (none) 179 / 65 / 608 / 32,
-  // 0.75 and 1.0 181 / 71 / 608 / 32, 1.5 181 / 70 / 607 / 32.
+  // fail (16, 32 and 500 mesh); 0.75 meshes all but 64, 1.0 all of them.
+  // Before the tooth splits at corner neighbours (classify.cpp), on 200
+  // moderate domains (seed 1000) / 140 of every family (seed 7000) / the
+  // census of 611 / shared-data files: 0 (none) 179 / 65 / 608 / 32, 0.75
+  // and 1.0 181 / 71 / 608 / 32, 1.5 181 / 70 / 607 / 32.
   double slanted_convex_clearance = 1.0;
 };
 
