@@ -446,7 +446,9 @@ Classification Classifier::run() {
         // staircase then turns at that corner, a convex corner of the
         // interior close to the ring, beside the coarse band cell (on
         // circles of 5,000 vertices the band there had angles of 14
-        // degrees; tests/smooth_rings_test.cpp).
+        // degrees; tests/smooth_rings_test.cpp). Balance is strong (across
+        // corners too), so a leaf beyond a corner is at least g/2 and the
+        // one holding the point g/8 past the corner touches it.
         for (int q = 0; q < 4; ++q)
           finer_interior(ft_.leaf_containing(
               {lo.x + ((q & 1) != 0 ? g + g / 8 : -g / 8), lo.y + ((q >> 1) != 0 ? g + g / 8 : -g / 8)}));

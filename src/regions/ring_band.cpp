@@ -204,6 +204,9 @@ class RingBand {
     double a = 0;                     // its side
   };
   void find_square_steps();
+  // Staircase vertex j of stairs_ (the cyclic order, j unwrapped: taken
+  // modulo its size), as square steps count their indices.
+  const StairVertex& stair_at(std::size_t j) const { return stairs_.vertices[j % stairs_.vertices.size()]; }
   void add_square_step(std::size_t i, std::size_t l, const SquareStep& st, const std::vector<double>& P,
                        std::vector<std::uint8_t>& has_node);
   // next_turn_[i]: the first staircase vertex after i (stairs_ order,
@@ -397,12 +400,11 @@ std::vector<std::vector<EdgeCandidate>> RingBand::edge_candidates() {
   // direction from the corner to O) cross the ring, so those points are
   // wanted too.
   for (const SquareStep& st : square_steps_) {
-    const Point& c = stairs_.vertices[st.c % stairs_.vertices.size()].p;
-    const Point dir{st.o.x - c.x, st.o.y - c.y};
+    const StairVertex& c = stair_at(st.c);
+    const Point dir{st.o.x - c.p.x, st.o.y - c.p.y};
     const double reach = 2 * opt_.max_reach * st.a;
-    for (const Point& p :
-         {stairs_.vertices[st.i].p, st.o, stairs_.vertices[st.l % stairs_.vertices.size()].p})
-      add_ray_candidates(cand, p, dir, stairs_.vertices[st.c % stairs_.vertices.size()].g, reach);
+    for (const Point& p : {stair_at(st.i).p, st.o, stair_at(st.l).p})
+      add_ray_candidates(cand, p, dir, c.g, reach);
   }
   return cand;
 }
@@ -772,7 +774,7 @@ void RingBand::build_lower() {
 // (edge_candidates).
 void RingBand::find_turns() {
   const std::size_t n = stairs_.vertices.size();
-  auto sp = [&](std::size_t j) -> const Point& { return stairs_.vertices[j % n].p; };
+  auto sp = [&](std::size_t j) -> const Point& { return stair_at(j).p; };
   std::vector<std::uint8_t> turn(n);
   for (std::size_t j = 0; j < n; ++j)
     turn[j] = !(orient2d(sp(j + n - 1), sp(j), sp(j + 1)) == 0 &&
@@ -789,7 +791,7 @@ void RingBand::find_square_steps() {
   square_steps_.clear();
   if (!opt_.square_steps) return;
   const std::size_t n = stairs_.vertices.size();
-  auto sp = [&](std::size_t j) -> const Point& { return stairs_.vertices[j % n].p; };
+  auto sp = [&](std::size_t j) -> const Point& { return stair_at(j).p; };
   std::unordered_set<PointKey, geometry::PointKeyHash> on_chain;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = next_turn_[i];
@@ -797,7 +799,7 @@ void RingBand::find_square_steps() {
     const Point A = sp(i), C = sp(c), next = sp(c + 1);
     if (!(A.x == C.x || A.y == C.y) || orient2d(A, C, next) >= 0) continue;
     const double a = dist(A, C);
-    if (a > 4 * stairs_.vertices[c % n].g) continue;
+    if (a > 4 * stair_at(c).g) continue;
     const double len = dist(C, next);
     const Point L{C.x + (next.x - C.x) / len * a, C.y + (next.y - C.y) / len * a};
     std::size_t l = c + 1;
@@ -821,7 +823,7 @@ void RingBand::find_square_steps() {
 
 void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& st,
                                const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
-  const Point A = stair_[i].p, C = stairs_.vertices[st.c % stairs_.vertices.size()].p, O = st.o;
+  const Point A = stair_[i].p, C = stair_at(st.c).p, O = st.o;
   const double a = st.a;
   // The fan over the chain's mandatory vertices and the optional ones at
   // the sides' midpoints (the others stay unused); O lies right of the
@@ -1072,7 +1074,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
       const float v = value_[static_cast<std::size_t>(at(k, x))];
-      if (v <= bar || v < 0) continue;
+      if (v <= bar) continue;  // bar >= kUnreached: unreached states too
       // Upper steps within this node: up to the next mandatory point, or
       // beyond it over a cuttable vertex (both visits of a fanned one) or in
       // a cap step.

@@ -38,8 +38,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them). The tooth
 // splits at corner neighbours (classify.cpp) cost two size-change cases
-// (181 before: theta 18 offset 0 and one of theta 30-45 now keep an angle
-// below 20) and mesh the 75-degree vertex case (54 before).
+// (181 before: theta 18 offset 0 and theta 44.5 offset 0.37 now keep
+// angles of 18.6 and 16.7 degrees) and mesh the 75-degree vertex case (54
+// before).
 constexpr int kEdgeFloor = 364;        // of 364
 constexpr int kVertexFloor = 55;       // of 56
 constexpr int kSizeChangeFloor = 179;  // of 182
