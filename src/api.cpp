@@ -124,9 +124,11 @@ Result mesh(const Domain& domain, const Options& options) {
   std::vector<regions::BandResult> bands;
   bands.reserve(cls.stairs.size());
   const std::vector<bool> rectilinear = rectilinear_rings(boundary);
+  regions::RingBandOptions band_options;
+  band_options.cut_segments = reduced.cut_segment;
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
     bands.push_back(rectilinear[r] ? regions::rectilinear_band(tree, r, cls.stairs[r])
-                                   : regions::ring_band(tree, r, cls.stairs[r]));
+                                   : regions::ring_band(tree, r, cls.stairs[r], band_options));
   regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");

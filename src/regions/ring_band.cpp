@@ -175,7 +175,9 @@ class RingBand {
  public:
   RingBand(const quadtree::FeatureTree& tree, std::uint32_t ring, const Staircase& stairs,
            const RingBandOptions& options)
-      : tree_(tree), b_(tree.boundary()), ring_(ring), stairs_(stairs), opt_(options) {}
+      : tree_(tree), b_(tree.boundary()), ring_(ring), stairs_(stairs), opt_(options) {
+    std::sort(opt_.cut_segments.begin(), opt_.cut_segments.end());
+  }
 
   BandResult run();
 
@@ -521,12 +523,19 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
   std::stable_sort(with_gaps.begin(), with_gaps.end(), by_t);
   // On an axis-parallel edge a + t (q - a) is always exactly on it.
   const bool axis_edge = a.x == q.x || a.y == q.y;
+  // The acute wedge's strips (acute_wedge.hpp) cut the first strip below
+  // A B at one height for all its intervals: an end interval much shorter
+  // than the next leaves no height at which both end triangles are
+  // non-obtuse (the funny.dat cut of 59.9 degrees had 0.13 beside 0.75).
+  const bool cut =
+      std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), b_.edges[e].segment);
   double last = 0;
   bool last_right = false;
   for (const EdgeCandidate& ec : with_gaps) {
     const double min_gap = 0.02 * ec.g / len;
     const bool right = ec.kind != EdgeCandidate::gap;
     if (1 - ec.t < min_gap || (ec.t - last < min_gap && !(right && last_right))) continue;
+    if (cut && std::min(ec.t, 1 - ec.t) * len < opt_.cut_end_clearance * ec.g) continue;
     if (ec.t <= last) continue;
     UpperPoint ep;
     const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);

@@ -39,6 +39,9 @@
 // tile the band exactly. Anything else throws MeshingError with the place.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "quadtree/refine.hpp"
 #include "regions/band.hpp"
 #include "regions/classify.hpp"
@@ -63,6 +66,13 @@ struct RingBandOptions {
   // Square steps (ring_band.cpp, add_square_step): the fan that takes the
   // band past a wall beside a coarse band cell. Off only to measure them.
   bool square_steps = true;
+  // Segments (ValidDomain indices) that are the cuts A B of acute vertices
+  // (acute_cut.hpp): the wedge later meshes v A B on the points the band
+  // puts on them, and its strips need the two end intervals not much
+  // shorter than the others (see add_edge_points).
+  std::vector<std::uint32_t> cut_segments;
+  // On a cut, no optional point closer to A or B than this many cell sides.
+  double cut_end_clearance = 0.5;
 };
 
 // Triangulates the band of ring `ring` between the ring and its staircase.
