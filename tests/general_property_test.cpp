@@ -6,7 +6,7 @@
 //
 // Knobs (environment):
 //   NICEMESH_GENERAL_MIN_OK   how many of the moderate suite's domains must
-//                             mesh (default: the floor measured today, 36)
+//                             mesh (default: the floor measured today, 40)
 //   NICEMESH_GENERAL_STRICT=1 refusals fail the moderate suite, AllFamilies
 //                             and the long run too (default: only bad meshes)
 //   NICEMESH_PROPERTY_COUNT, NICEMESH_PROPERTY_SEED   the long run:
@@ -339,9 +339,9 @@ TEST(GeneralPropertySuite, ModerateDomainsMeshNicely) {
   constexpr std::uint64_t kSeeds = 40;
   std::vector<Case> cases;
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) cases.push_back({Family::moderate, seed});
-  // The default is the floor measured today (37 of 40, see README "Status");
-  // the target is all of them.
-  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 37);
+  // The default is the floor measured today: all 40 (37 before band leaves
+  // that the ring crosses could be teeth, see README "Status").
+  const std::size_t min_ok = env_u64("NICEMESH_GENERAL_MIN_OK", 40);
   const auto tally = run_cases(cases, strict(), 20);
   const std::string summary = table(tally);
   std::printf("%s", summary.c_str());
@@ -387,11 +387,12 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
-  // The floor measured today (24 of 42; 22 before the tooth splits at
-  // corner neighbours, 19 before the clearance from convex slanted
+  // The floor measured today (34 of 42; 24 before band leaves that the
+  // ring crosses could be teeth, 22 before the tooth splits at corner
+  // neighbours, 19 before the clearance from convex slanted
   // vertices, 11 before the square steps, the clearance by slope and the
   // cut below 60, 6 before the acute cut).
-  EXPECT_GE(sum.meshed, 24u) << summary;
+  EXPECT_GE(sum.meshed, 34u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }

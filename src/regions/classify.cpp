@@ -26,7 +26,21 @@ namespace {
 // (seed 1000) 160 / 164 / 164, 140 of every family (seed 7000) 35 / 38 /
 // 40, the census 413 of 429 throughout; square_with_crack.txt has 1,123
 // triangles with 3 and 1,495 with 12; cdt/gh_issue.txt meshes with 12.
-constexpr int kToothGenerations = 12;
+// Since band leaves that the ring crosses count as teeth too (Classifier::
+// run), the small size follows the ring further and the limit matters
+// more: as 200 moderate (seed 1000) / 140 of every family (seed 7000) /
+// census of 611 / shared-data files that mesh, 12 generations 191 / 90 /
+// 598 / 31, 24 198 / 101 / 605 / 36, 36 198 / 110 / 606 / 38, 60 198 /
+// 116 / 606 / 40, 120 198 / 121 / 607 / 41 (250, with more rounds: 198 /
+// 122 / 608 / 41). The price is the crawl: square_with_crack.txt has 1,790
+// triangles with the old rule, 10,208 with 60, 15,891 with 120 and 27,192
+// with 250; the median shared-data file 3 % more.
+constexpr int kToothGenerations = 120;
+// Classification rounds (each splits something and classifies again)
+// before giving up. The tooth rule refines one generation per round, so a
+// crawl of 120 generations along a thin part takes several hundred rounds
+// (the census's 1-degree vertex needed more than 400).
+constexpr int kMaxRounds = 2000;
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;
@@ -376,7 +390,7 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
 
 Classification Classifier::run() {
   const auto& boundary = ft_.boundary();
-  for (int round = 0; round < 400; ++round) {
+  for (int round = 0; round < kMaxRounds; ++round) {
     classify_leaves();
     // The band must not be coarser than the staircase behind it: a band
     // leaf with a smaller interior leaf on its side away from the boundary
@@ -400,8 +414,8 @@ Classification Classifier::run() {
       if (split_all(coarse)) continue;
     }
     // Near slanted edges the staircase must not step away from the ring
-    // where the cell size changes: a band leaf that does not touch the
-    // boundary, has a finer interior leaf beside it, and has a child far
+    // where the cell size changes: a band leaf (whether the ring crosses it
+    // or not) that has a finer interior leaf beside it and a child far
     // enough from the boundary to be interior at its size is a "tooth"
     // (CONSTRUCTIONS.md section 1): the staircase climbs a wall of small
     // cells around it, and the band behind it is two or three small cells
@@ -421,15 +435,21 @@ Classification Classifier::run() {
         const auto near = ft_.edges_near(c);
         if (std::none_of(near.begin(), near.end(), [&](std::uint32_t e) { return bd.slanted(e); })) continue;
         const double g = qt_.size(qt_.cells()[c].key);
-        const double d = ft_.distance_to_boundary(c);
-        if (d <= 0) continue;
+        // A leaf that the ring crosses (distance 0) counts too: there the
+        // staircase stays a whole coarse cell away from the ring beside the
+        // finer interior, and the band has a pocket a cell deep (the census's
+        // 2:1 rows had angles of 20 to 21 degrees there, 26 to 28 with it).
+        const bool crossed = ft_.distance_to_boundary(c) <= 0;
         // Only where splitting helps: some child is far enough from the
-        // boundary to be interior at its own size.
+        // boundary to be interior at its own size (and, in a crossed leaf,
+        // has its centre inside the domain).
         const Point lo = qt_.lower_left(qt_.cells()[c].key);
         bool child_interior = false;
         for (int q = 0; q < 4 && !child_interior; ++q) {
           const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
-          if (clear_of_edges(ft_.edges_near(c), clo, g / 2)) child_interior = true;
+          if (clear_of_edges(ft_.edges_near(c), clo, g / 2) &&
+              (!crossed || ft_.point_status({clo.x + g / 4, clo.y + g / 4}, c) == CentreStatus::inside))
+            child_interior = true;
         }
         if (!child_interior) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
@@ -536,7 +556,8 @@ Classification Classifier::run() {
     }
     return result;
   }
-  throw MeshingError("could not separate the boundary bands of the rings after 400 refinement rounds");
+  throw MeshingError("could not separate the boundary bands of the rings after " +
+                     std::to_string(kMaxRounds) + " refinement rounds");
 }
 
 }  // namespace

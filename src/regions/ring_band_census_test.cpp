@@ -38,12 +38,15 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Meshed cases measured today (the target is all of them). The tooth
 // splits at corner neighbours (classify.cpp) cost two size-change cases
-// (181 before: theta 18 offset 0 and theta 44.5 offset 0.37 now keep
-// angles of 18.6 and 16.7 degrees) and mesh the 75-degree vertex case (54
-// before).
+// (181 before: theta 18 offset 0 and theta 44.5 offset 0.37 then kept
+// angles of 18.6 and 16.7 degrees) and meshed the 75-degree vertex case.
+// Teeth that the ring crosses (classify.cpp) mesh every size-change case
+// but two (theta 31 offset 0, whose 59-degree corner is cut and the wedge
+// fails, and one more of theta 30-45) and the 1-degree vertex again; the
+// 355-degree vertex at phi 31 is still refused.
 constexpr int kEdgeFloor = 364;        // of 364
 constexpr int kVertexFloor = 55;       // of 56
-constexpr int kSizeChangeFloor = 179;  // of 182
+constexpr int kSizeChangeFloor = 180;  // of 182
 
 struct Row {
   std::string name;

@@ -1,13 +1,14 @@
-// The ring band's square step (ring_band.cpp, add_square_step) on an input
-// that needs it, run through the pipeline's stages so that the band can be
-// built with and without the step.
+// The ring band's square step (ring_band.cpp, add_square_step) and its end
+// clearance on acute cuts, each on an input that needs it, run through the
+// pipeline's stages so that the band can be built with and without them.
 #include "regions/ring_band.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <nicemesh/nicemesh.hpp>
-#include <numbers>
 #include <vector>
 
 #include "domain/boundary.hpp"
@@ -26,69 +27,37 @@ Domain square_with_crack() {
   return Domain::from_rings({{{0, 0}, {1, 0}, {1, 1}, {0.5001, 1}, {0.5, 0.5}, {0.4999, 1}, {0, 1}}});
 }
 
-// The band of the reduced domain's one ring, as nicemesh::mesh builds it
-// (acute cut, quadtree, classification), with the given options.
-BandResult crack_band(const RingBandOptions& options) {
-  const detail::ValidDomain vd = detail::validate(square_with_crack());
-  const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);  // api.cpp's kCutAcuteBelow
-  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
-  const detail::Boundary boundary(reduced.domain);
-  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
-  tree.refine();
-  const Classification cls = classify(tree, ClassifyOptions{});
-  return ring_band(tree, 0, cls.stairs[0], options);
-}
-
-// At the slit's mouth the staircase steps from coarse to fine cells with a
-// wall of two small sides beside a coarse band cell; the band behind the
-// wall's lower side has no point a non-obtuse triangle on it could use.
-// Without the step the program finds no band; with it the band is found and
-// verified (ring_band verifies every band it returns), and the whole mesh
-// passes the checker with the guarantees.
-TEST(RingBandSquareStep, CrackMouthNeedsIt) {
-  RingBandOptions without;
-  without.square_steps = false;
-  EXPECT_THROW(crack_band(without), MeshingError);
-  EXPECT_NO_THROW(crack_band(RingBandOptions{}));
-
-  const Domain d = square_with_crack();
-  const Result r = mesh(d);
-  const double tip = 2 * std::atan(1e-4 / 0.5) * 180 / std::numbers::pi;  // the slit's angle, degrees
-  EXPECT_EQ(testsupport::mesh_problems(d, r, {tip - 1e-7, 90.0 + 2e-7, false}), "");
-  EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
-}
-
-// CG:SHOP 2025 instance simple-polygon_150_743d6b9c (region boundary, no
-// constraints; in ../shared/data as
-// cgshop2025/instances/simple-polygon_150_743d6b9c.instance.json, from
-// JacobusTheSecond/nonObtuseTri, published by the CG:SHOP 2025 organisers).
-// Vertex (2953, 4017) has an interior angle of 59.78 degrees, just below
-// api.cpp's kCutAcuteBelow, so it is cut.
-Domain cgshop_simple_polygon_150() {
+// CDT's tests/inputs/"Capital A.txt" (artem-ogre/CDT, MPL-2.0; in
+// ../shared/data as cdt/Capital_A.txt): the letter A with its triangular
+// hole.
+Domain capital_a() {
   return Domain::from_rings(
-      {{{2874, 2810}, {2843, 2810}, {2724, 2810}, {2772, 2686}, {2803, 2623}, {2465, 2686}, {2417, 2883},
-        {2299, 2883}, {2339, 2961}, {2283, 3056}, {2213, 3056}, {2126, 2946}, {2181, 2883}, {2055, 2686},
-        {2024, 3111}, {1717, 3111}, {1669, 2930}, {1551, 3032}, {1488, 3032}, {1425, 3032}, {1354, 2914},
-        {1213, 2946}, {929, 3371},  {937, 3473},  {1299, 3237}, {1362, 3237}, {1425, 3395}, {1488, 3395},
-        {2157, 3371}, {2165, 3473}, {2575, 3473}, {2882, 3473}, {2953, 4017}, {2803, 3954}, {2496, 3954},
-        {2087, 3954}, {1748, 4017}, {1630, 4134}, {1134, 4017}, {858, 3954},  {827, 4017},  {110, 4017},
-        {142, 3954},  {528, 3473},  {575, 3395},  {646, 3395},  {646, 3237},  {575, 3237},  {386, 3111},
-        {79, 3111},   {0, 2812},    {31, 2812},   {150, 2810},  {181, 2810},  {110, 2686},  {449, 2623},
-        {417, 2686},  {331, 2810},  {465, 2898},  {543, 2961},  {606, 2883},  {638, 2883},  {701, 2961},
-        {614, 3056},  {646, 3056},  {795, 3111},  {748, 2930},  {780, 2914},  {858, 2623},  {1165, 2623},
-        {1244, 2142}, {646, 2064},  {575, 2064},  {575, 1906},  {614, 1906},  {646, 1906},  {780, 1583},
-        {638, 1552},  {606, 1552},  {575, 1552},  {465, 1567},  {575, 1724},  {386, 1780},  {79, 1780},
-        {331, 1479},  {181, 1479},  {31, 1481},   {0, 1481},    {110, 1355},  {520, 709},   {614, 733},
-        {646, 575},   {646, 394},   {614, 394},   {543, 299},   {575, 221},   {638, 221},   {701, 299},
-        {748, 268},   {795, 449},   {1165, 1292}, {1134, 1355}, {1354, 1583}, {1362, 1701}, {1551, 1701},
-        {1488, 1906}, {1362, 1906}, {1488, 2064}, {1551, 2064}, {2165, 2142}, {2252, 2064}, {2283, 2064},
-        {2283, 1906}, {2252, 1725}, {2268, 1552}, {2157, 1599}, {2024, 1780}, {1780, 1292}, {1858, 811},
-        {1425, 733},  {1299, 733},  {1299, 575},  {1362, 575},  {1488, 370},  {1425, 370},  {1354, 252},
-        {1299, 370},  {1213, 284},  {1354, 0},    {1433, 0},    {2213, 394},  {2339, 299},  {2417, 221},
-        {2693, 148},  {2724, 148},  {2874, 148},  {2283, 394},  {2252, 575},  {2165, 811},  {2575, 811},
-        {2874, 709},  {2803, 1292}, {2772, 1355}, {2693, 1479}, {2724, 1479}, {2843, 1479}, {2874, 1479},
-        {3024, 1479}, {2953, 2686}, {2992, 2810}}});
+      {{{0.200000, -0.776400}, {0.220000, -0.773200}, {0.245600, -0.756400}, {0.277600, -0.702000},
+        {0.488800, -0.207600}, {0.504800, -0.207600}, {0.740800, -0.7396},   {0.756000, -0.761200},
+        {0.774400, -0.7724},   {0.800000, -0.776400}, {0.800000, -0.792400}, {0.579200, -0.792400},
+        {0.579200, -0.776400}, {0.621600, -0.771600}, {0.633600, -0.762800}, {0.639200, -0.744400},
+        {0.620800, -0.684400}, {0.587200, -0.604400}, {0.360800, -0.604400}, {0.319200, -0.706800},
+        {0.312000, -0.739600}, {0.318400, -0.761200}, {0.334400, -0.771600}, {0.371200, -0.776400},
+        {0.371200, -0.792400}, {0.200000, -0.792400}},
+       {{0.374400, -0.570000}, {0.574400, -0.5700}, {0.473600, -0.330800}}});
+}
+
+// CG:SHOP 2025 instance simple-polygon_60_0347cd75 (region boundary, no
+// constraints; in ../shared/data as
+// cgshop2025/instances/simple-polygon_60_0347cd75.instance.json, from
+// JacobusTheSecond/nonObtuseTri, published by the CG:SHOP 2025 organisers).
+// Vertex (3480, 1879) has an interior angle of 51.1 degrees, so it is cut.
+Domain cgshop_simple_polygon_60() {
+  return Domain::from_rings(
+      {{{2578, 1824}, {2271, 1804}, {1641, 1550}, {1343, 1520}, {1228, 1939}, {1215, 1940}, {910, 1760},
+        {909, 1694},  {686, 1806},  {179, 1804},  {24, 1951},   {166, 1536},  {444, 1664},  {592, 1378},
+        {359, 1042},  {215, 1112},  {104, 856},   {34, 851},    {0, 668},     {223, 578},   {21, 456},
+        {10, 0},      {438, 328},   {786, 266},   {815, 623},   {820, 614},   {1012, 422},  {1267, 519},
+        {1410, 128},  {1760, 84},   {1849, 191},  {2030, 411},  {2569, 296},  {2342, 634},  {2480, 652},
+        {2972, 786},  {2971, 208},  {3080, 167},  {3397, 137},  {3621, 37},   {3230, 372},  {3278, 485},
+        {3856, 592},  {3627, 1012}, {3685, 1076}, {3616, 1168}, {3710, 1182}, {3931, 1552}, {3480, 1879},
+        {3491, 1665}, {3354, 1640}, {3365, 1492}, {3155, 1058}, {2914, 1453}, {2567, 1280}, {2463, 1177},
+        {2283, 1121}, {2213, 1368}, {2159, 1613}, {2414, 1532}}});
 }
 
 // The pipeline's stages as nicemesh::mesh runs them up to the acute wedges,
@@ -109,19 +78,52 @@ void bands_and_wedges(const Domain& d, RingBandOptions options) {
   mesh_acute_cuts(reduced, boundary, cuts, bands);
 }
 
-// Without the end clearance on the cut A B, the band puts a point 3.3 from
-// A beside intervals of 7 to 14 (the projection of a staircase vertex), and
-// no strip of the wedge below A B is non-obtuse at both ends. With it the
-// wedge is found and the whole mesh passes the checker with the guarantees.
-TEST(RingBandCutEnds, NearSixtyDegreeCutNeedsEndClearance) {
-  const Domain d = cgshop_simple_polygon_150();
+// The whole mesh passes the checker with the guarantees: every angle at
+// most 90, at least 20 at Steiner points and at least min(20, the input
+// angle) at the input vertices.
+void expect_nice_mesh(const Domain& d) {
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary b(vd);
+  double smallest_input_angle = 180;
+  for (std::uint32_t v = 0; v < b.vertices.size(); ++v)
+    smallest_input_angle = std::min(smallest_input_angle, b.interior_angle_deg(v));
+  const Result r = mesh(d);
+  EXPECT_EQ(
+      testsupport::mesh_problems(d, r, {std::min(20.0, smallest_input_angle) - 1e-7, 90.0 + 2e-7, false}),
+      "");
+  EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
+}
+
+// In the letter A the staircase meets a wall of two small cell sides
+// beside a coarse band cell; the band behind the wall's lower side has no
+// point a non-obtuse triangle on it could use. Without the square step the
+// program finds no band; with it the band is found and verified (ring_band
+// verifies every band it returns). (Until the teeth that the ring crosses,
+// classify.cpp, the crack's mouth below was such a place too.)
+TEST(RingBandSquareStep, CapitalANeedsIt) {
+  const Domain d = capital_a();
+  RingBandOptions without;
+  without.square_steps = false;
+  EXPECT_THROW(bands_and_wedges(d, without), MeshingError);
+  EXPECT_NO_THROW(bands_and_wedges(d, RingBandOptions{}));
+  expect_nice_mesh(d);
+}
+
+TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
+
+// Without the end clearance on the cut A B the band puts a point close to
+// A or B beside much longer intervals (the projection of a staircase
+// vertex), and no strip of the wedge below A B is non-obtuse at both ends.
+// With it the wedge is found and the whole mesh passes the checker. (Until
+// the teeth that the ring crosses, simple-polygon_150_743d6b9c's 59.8
+// degree vertex was such a place, with 3.3 beside 7 to 14.)
+TEST(RingBandCutEnds, AcuteCutNeedsEndClearance) {
+  const Domain d = cgshop_simple_polygon_60();
   RingBandOptions without;
   without.cut_end_clearance = 0;
   EXPECT_THROW(bands_and_wedges(d, without), MeshingError);
   EXPECT_NO_THROW(bands_and_wedges(d, RingBandOptions{}));
-
-  const Result r = mesh(d);
-  EXPECT_EQ(testsupport::mesh_problems(d, r, {20.0 - 1e-7, 90.0 + 2e-7, false}), "");
+  expect_nice_mesh(d);
 }
 
 }  // namespace
