@@ -364,11 +364,17 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Moderate 1006 and 1024 need the tooth splits at corner neighbours
   // (classify.cpp); before them 1006 had no band beside a long wall facing
   // a 49-degree edge and 1024 an angle of 18.4 degrees.
+  // Spiral 7009 and slit 7002 need the teeth that the ring crosses
+  // (classify.cpp; before them, no band); combs 7014 and 7015 need the
+  // band-side feet of the staircase vertices (ring_band.cpp, stair_foot;
+  // before them, no band where the interior between two teeth of the comb
+  // is a few cells wide).
   const std::vector<Case> cases{{Family::moderate, 1008}, {Family::moderate, 1011}, {Family::moderate, 1032},
                                 {Family::moderate, 1065}, {Family::moderate, 1092}, {Family::spike, 5000},
                                 {Family::spike, 5010},    {Family::spike, 5011},    {Family::spike, 5014},
                                 {Family::spike, 5016},    {Family::spike, 5021},    {Family::moderate, 1006},
-                                {Family::moderate, 1024}};
+                                {Family::moderate, 1024}, {Family::spiral, 7009},   {Family::slit, 7002},
+                                {Family::comb, 7014},     {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

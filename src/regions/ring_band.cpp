@@ -227,6 +227,13 @@ class RingBand {
   // Points where the ray from p along dir crosses a ring edge within reach.
   void add_ray_candidates(std::vector<std::vector<EdgeCandidate>>& cand, const Point& p, const Point& dir,
                           double g, double reach);
+  // The ring foot that places staircase vertex i (stairs_ order) along the
+  // ring: the nearest, unless it lies across the interior cells (where the
+  // interior is a few cells thin, the nearest edge may be the ring's other
+  // side, and the vertex's position would jump along the ring: the windows
+  // of the program then miss the band's true upper points; comb domains had
+  // no band there). Then the nearest foot on the band's side.
+  Foot stair_foot(std::size_t i, const Foot& nearest) const;
   // Staircase vertices within distance r of p (a hash grid of cell r_grid).
   std::vector<StairVertex> near_stairs(const Point& p, double r) const;
   // Extended upper index x -> point and position.
@@ -363,6 +370,45 @@ std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
   return out;
 }
 
+RingBand::Foot RingBand::stair_foot(std::size_t i, const Foot& nearest) const {
+  const std::size_t n = stairs_.vertices.size();
+  const Point& p = stairs_.vertices[i].p;
+  const Point& prev = stairs_.vertices[(i + n - 1) % n].p;
+  const Point& next = stairs_.vertices[(i + 1) % n].p;
+  const int turn = orient2d(prev, p, next);
+  if (turn > 0) return nearest;  // a convex corner of the interior: the band is 270 degrees around p
+  // Right normals of the two staircase sides at p: the band's side.
+  const double lin = dist(prev, p), lout = dist(p, next);
+  const Point nin{(p.y - prev.y) / lin, -(p.x - prev.x) / lin};
+  const Point nout{(next.y - p.y) / lout, -(next.x - p.x) / lout};
+  // Across the interior: at a notch, against the bisector of the band's
+  // quarter; on a straight run, more than 45 degrees into the interior.
+  auto across = [&](const Point& q) {
+    const double dx = q.x - p.x, dy = q.y - p.y;
+    if (turn < 0) return dx * (nin.x + nout.x) + dy * (nin.y + nout.y) < 0;
+    return dx * nin.x + dy * nin.y < -std::sqrt(0.5) * std::hypot(dx, dy);
+  };
+  const auto& ne = b_.edges[ring_edges_[nearest.k]];
+  const Point& na = b_.vertices[ne.a];
+  const Point& nb = b_.vertices[ne.b];
+  if (!across({na.x + nearest.t * (nb.x - na.x), na.y + nearest.t * (nb.y - na.y)})) return nearest;
+  // The nearest foot on the band's side, from the lists of the leaf and
+  // its ancestors (the first list that has one); the nearest foot if none.
+  const auto& qt = tree_.quadtree();
+  for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
+    Foot best;
+    for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
+      if (b_.edges[e].ring != ring_) continue;
+      const detail::SegmentFoot sf =
+          detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
+      const double d = dist(sf.q, p);
+      if (d < best.d && !across(sf.q)) best = {static_cast<std::uint32_t>(order_of_edge_[e]), sf.t, d};
+    }
+    if (best.d < std::numeric_limits<double>::infinity()) return best;
+  }
+  return nearest;
+}
+
 // Wanted points on every ring edge (ring order): the feet and the
 // horizontal and vertical projections of the staircase vertices within
 // reach. Also fills stair_pos_.
@@ -372,7 +418,7 @@ std::vector<std::vector<EdgeCandidate>> RingBand::edge_candidates() {
   std::vector<std::uint32_t> nearby;
   for (std::size_t i = 0; i < stairs_.vertices.size(); ++i) {
     const StairVertex& sv = stairs_.vertices[i];
-    const Foot f = nearest_on_ring(sv.p, &nearby);
+    const Foot f = stair_foot(i, nearest_on_ring(sv.p, &nearby));
     const double len = start_pos_[f.k + 1] - start_pos_[f.k];
     stair_pos_[i] = start_pos_[f.k] + f.t * len;
     const double reach = opt_.max_reach * sv.g;
