@@ -144,6 +144,7 @@ class Classifier {
   quadtree::Quadtree& qt_;
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
+  std::vector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
   std::vector<std::uint8_t> reflex_;
   std::vector<double> edge_alpha_;              // per boundary edge: its clearance in cell sides
   std::vector<std::uint8_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
@@ -182,7 +183,14 @@ void Classifier::classify_leaves() {
   }
   leaves_ = qt_.leaves();
   interior_.assign(qt_.cells().size(), 0);
+  // A cell's raw classification depends on the cell and the boundary only;
+  // the classification rounds (every split starts one) reuse it.
+  raw_interior_.resize(qt_.cells().size(), -1);
   for (std::uint32_t c : leaves_) {
+    if (raw_interior_[c] >= 0) {
+      interior_[c] = static_cast<std::uint8_t>(raw_interior_[c]);
+      continue;
+    }
     const auto& k = qt_.cells()[c].key;
     const double g = qt_.size(k);
     bool in = ft_.centre_status(c) == CentreStatus::inside &&
@@ -220,6 +228,7 @@ void Classifier::classify_leaves() {
       }
     }
     interior_[c] = in;
+    raw_interior_[c] = in ? 1 : 0;
   }
 }
 
