@@ -31,10 +31,11 @@ namespace {
 // more: as 200 moderate (seed 1000) / 140 of every family (seed 7000) /
 // census of 611 / shared-data files that mesh, 12 generations 191 / 90 /
 // 598 / 31, 24 198 / 101 / 605 / 36, 36 198 / 110 / 606 / 38, 60 198 /
-// 116 / 606 / 40, 120 198 / 121 / 607 / 41 (250, with more rounds: 198 /
-// 122 / 608 / 41). The price is the crawl: square_with_crack.txt has 1,790
-// triangles with the old rule, 10,208 with 60, 15,891 with 120 and 27,192
-// with 250; the median shared-data file 3 % more.
+// 116 / 606 / 40, 120 198 / 121 / 607 / 41 with 400 rounds and 198 / 121
+// / 608 / 41 with kMaxRounds (250 generations: 198 / 122 / 608 / 41). The
+// price is the crawl: square_with_crack.txt has 1,790 triangles with the
+// old rule, 10,208 with 60, 15,891 with 120 and 27,192 with 250; the
+// median shared-data file with slanted edges 40 % more with 60 or 120.
 constexpr int kToothGenerations = 120;
 // Classification rounds (each splits something and classifies again)
 // before giving up. The tooth rule refines one generation per round, so a
