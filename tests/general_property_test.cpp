@@ -393,12 +393,13 @@ TEST(GeneralPropertySuite, AllFamilies) {
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.bad, 0u) << summary;
   EXPECT_EQ(sum.generator_bugs, 0u) << summary;
-  // The floor measured today (34 of 42; 24 before band leaves that the
+  // The floor measured today (38 of 42; 34 before the clearance of 1.5
+  // cells from reflex slanted vertices, 24 before band leaves that the
   // ring crosses could be teeth, 22 before the tooth splits at corner
   // neighbours, 19 before the clearance from convex slanted
   // vertices, 11 before the square steps, the clearance by slope and the
   // cut below 60, 6 before the acute cut).
-  EXPECT_GE(sum.meshed, 34u) << summary;
+  EXPECT_GE(sum.meshed, 38u) << summary;
   if (strict()) {
     EXPECT_EQ(sum.refused, 0u) << summary;
   }

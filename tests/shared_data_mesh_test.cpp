@@ -209,7 +209,7 @@ TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
   EXPECT_GT(sum.meshed + sum.unsupported + sum.refused + sum.rejected, 50u);
   // The files that mesh today (README "What works today"): the floor, so
   // that an engine change that loses one fails here.
-  EXPECT_GE(sum.meshed, 41u);
+  EXPECT_GE(sum.meshed, 49u);
 }
 
 }  // namespace

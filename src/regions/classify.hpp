@@ -73,8 +73,13 @@ struct ClassifyOptions {
   // The same at reflex vertices with a slanted edge (ring_band's fans need
   // more room than rect_band's vertex regions): on 200 moderate property
   // domains (seeds 1000-1199) 0.5 meshes 17, 0.75 meshes 22, 1.0 20 and
-  // 1.25 19.
-  double slanted_reflex_clearance = 0.75;
+  // 1.25 19 (with c = 25, early on). With the teeth that the ring crosses
+  // (classify.cpp), as 200 moderate (seed 1000) / 140 of every family
+  // (seed 7000) / census of 611 / shared-data files that mesh: 0.75 198 /
+  // 123 / 608 / 41, 1.0 200 / 132 / 608 / 44, 1.25 200 / 133 / 609 / 48,
+  // 1.5 200 / 133 / 609 / 49 (triangles on the shared files with slanted
+  // edges: median +0.05 % for 1.25).
+  double slanted_reflex_clearance = 1.5;
   // Clearance from convex vertices with a slanted edge, in cell sides. Such
   // a vertex is a fixed point of the ring that the band must join to the
   // staircase; with only the edges' clearance a staircase corner could come

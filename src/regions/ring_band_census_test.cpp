@@ -43,9 +43,10 @@ constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // Teeth that the ring crosses (classify.cpp) mesh every size-change case
 // but two (theta 31 offset 0, whose 59-degree corner is cut and the wedge
 // fails, and one more of theta 30-45) and the 1-degree vertex again; the
-// 355-degree vertex at phi 31 is still refused.
+// clearance of 1.5 cells from reflex slanted vertices (classify.hpp)
+// meshes the 355-degree vertex at phi 31 too.
 constexpr int kEdgeFloor = 364;        // of 364
-constexpr int kVertexFloor = 55;       // of 56
+constexpr int kVertexFloor = 56;       // of 56
 constexpr int kSizeChangeFloor = 180;  // of 182
 
 struct Row {
