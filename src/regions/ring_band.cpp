@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -165,10 +166,14 @@ struct EdgeCandidate {
   double fixed = 0;  // the copied coordinate of a projection
 };
 
+// How the program reached a state (k, x): by an upper step from upper point
+// `from` of node k (move < 0), or by lower move `move` of node `from` at the
+// same upper point x (lower moves keep x). 8 bytes: the table has a state
+// per node and upper point of its window (37 million on the outer ring of
+// the disk5000 benchmark), and it is left uninitialised (see solve).
 struct Back {
-  std::int32_t node = -1;
-  std::int32_t x = -1;
-  std::int16_t move = -1;  // index into lower_moves of `node`, or -1 for an upper step
+  std::int32_t from;
+  std::int16_t move;
 };
 
 class RingBand {
@@ -296,7 +301,8 @@ class RingBand {
   std::vector<std::int64_t> lo_, hi_, base_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
   std::vector<float> value_;
-  std::vector<Back> back_;
+  std::size_t written_end_ = 0;    // value_ past this index is kUnreached (see solve)
+  std::unique_ptr<Back[]> back_;   // per state; written with every value of a keep_back solve
   std::vector<double> stair_pos_;  // per original staircase index
   double grid_ = 0;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> stair_grid_;
@@ -794,12 +800,14 @@ void RingBand::build_lower() {
     lo_[k] = std::lower_bound(ext.begin(), ext.end(), lower_[k].pos - R) - ext.begin();
     hi_[k] = (std::upper_bound(ext.begin(), ext.end(), lower_[k].pos + R) - ext.begin()) - 1;
     base_[k + 1] = base_[k] + std::max<std::int64_t>(0, hi_[k] - lo_[k] + 1);
-    for (std::int64_t x : reflex_x)
-      if (x >= lo_[k] - 2 && x <= hi_[k] + 2) {
-        const auto v = static_cast<std::uint32_t>(up(x).vertex);
-        if (std::find(reflex_near_[k].begin(), reflex_near_[k].end(), v) == reflex_near_[k].end())
-          reflex_near_[k].push_back(v);
-      }
+    // reflex_x is increasing: the ones in the window by binary search (a
+    // scan of all of them per node is quadratic on a ring with many).
+    for (auto it = std::lower_bound(reflex_x.begin(), reflex_x.end(), lo_[k] - 2);
+         it != reflex_x.end() && *it <= hi_[k] + 2; ++it) {
+      const auto v = static_cast<std::uint32_t>(up(*it).vertex);
+      if (std::find(reflex_near_[k].begin(), reflex_near_[k].end(), v) == reflex_near_[k].end())
+        reflex_near_[k].push_back(v);
+    }
   }
 }
 
@@ -1115,8 +1123,17 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
 }
 
 float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
-  value_.assign(static_cast<std::size_t>(base_.back()), kUnreached);
-  if (keep_back) back_.assign(static_cast<std::size_t>(base_.back()), Back{});
+  // Only the states of the nodes the last solve reached were written: the
+  // rest still hold kUnreached (the first solve fills the whole table).
+  const auto n_states = static_cast<std::size_t>(base_.back());
+  if (value_.size() != n_states)
+    value_.assign(n_states, kUnreached);
+  else
+    std::fill(value_.begin(), value_.begin() + static_cast<std::ptrdiff_t>(written_end_), kUnreached);
+  // Every state a keep_back solve reaches gets its back pointer with its
+  // value, and reconstruct follows only those: the table is not filled
+  // (its pages are touched only where written).
+  if (keep_back) back_ = std::make_unique_for_overwrite<Back[]>(n_states);
   auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
     return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
   };
@@ -1124,7 +1141,12 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   if (s0 < 0) return kUnreached;
   value_[static_cast<std::size_t>(s0)] = kStartScore;
   const std::size_t last = lower_.size() - 1;
-  for (std::size_t k = 0; k <= last; ++k) {
+  // The last node with a reached state: upper steps stay in their node and
+  // lower moves go forward, so no state after it is reached once the loop
+  // passes it. Later starts (with a high bar) mostly die within a few
+  // nodes; their solves end there instead of scanning the whole ring.
+  std::size_t frontier = 0;
+  for (std::size_t k = 0; k <= last && k <= frontier; ++k) {
     if (hi_[k] < lo_[k]) continue;
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
@@ -1162,9 +1184,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
         const float s = std::min(v, upper_step(node, x, y, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
-          if (keep_back)
-            back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x),
-                                                   -1};
+          if (keep_back) back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(x), -1};
         }
       }
       if (k == last) continue;
@@ -1177,13 +1197,15 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
         const float s = std::min(v, lower_step(node, mv, x, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(it)] = s;
+          frontier = std::max<std::size_t>(frontier, mv.to);
           if (keep_back)
-            back_[static_cast<std::size_t>(it)] = {static_cast<std::int32_t>(k), static_cast<std::int32_t>(x),
+            back_[static_cast<std::size_t>(it)] = {static_cast<std::int32_t>(k),
                                                    static_cast<std::int16_t>(mi)};
         }
       }
     }
   }
+  written_end_ = static_cast<std::size_t>(base_[std::min(frontier, last) + 1]);
   const std::int64_t e = at(last, x0 + m_);
   return e < 0 ? kUnreached : value_[static_cast<std::size_t>(e)];
 }
@@ -1199,14 +1221,19 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
   used_nodes.push_back(static_cast<std::uint32_t>(k));
   while (!(k == 0 && x == x0)) {
     const Back bk = back_[static_cast<std::size_t>(at(k, x))];
-    if (bk.node < 0) throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
-    const auto pk = static_cast<std::size_t>(bk.node);
+    // The predecessor: the same node at a lower upper point, or an earlier
+    // node at the same one, in its window (so the walk ends).
+    const std::size_t pk = bk.move < 0 ? k : static_cast<std::size_t>(bk.from);
+    const std::int64_t px = bk.move < 0 ? bk.from : x;
+    if (pk > k || (pk == k && px >= x) || px < lo_[pk] || px > hi_[pk] ||
+        (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= lower_moves_[pk].size()))
+      throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
     if (bk.move < 0) {
-      upper_step(static_cast<std::uint32_t>(pk), bk.x, x, &r.triangles);
+      upper_step(static_cast<std::uint32_t>(pk), px, x, &r.triangles);
       // A cut vertex lies between: it is on the boundary too.
-      const std::int64_t nm = next_mandatory(bk.x);
+      const std::int64_t nm = next_mandatory(px);
       if (nm < x) used_x.push_back(nm);
-      used_x.push_back(bk.x);
+      used_x.push_back(px);
     } else {
       const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
@@ -1222,7 +1249,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
       used_nodes.push_back(static_cast<std::uint32_t>(pk));
     }
     k = pk;
-    x = bk.x;
+    x = px;
   }
   std::reverse(used_x.begin(), used_x.end());
   std::reverse(used_nodes.begin(), used_nodes.end());
@@ -1322,12 +1349,19 @@ BandResult RingBand::run() {
     starts.resize(static_cast<std::size_t>(opt_.starts));
   float best = kUnreached;
   std::int64_t best_x = -1;
-  // Each start after the first needs to beat the best so far only.
+  // Each start after the first needs to beat the best so far only. The
+  // first keeps its back pointers: it is usually the best, and then its
+  // path is the one the solve below would find (a state worth at least
+  // `best` gets the same value and back pointer with or without the bar,
+  // see solve), so that second full solve is skipped.
+  bool back_of_best = false;
   for (std::int64_t x0 : starts) {
-    const float s = solve(x0, false, best);
+    const bool first = x0 == starts.front();
+    const float s = solve(x0, first, best);
     if (s > best) {
       best = s;
       best_x = x0;
+      back_of_best = first;
     }
   }
   if (best < 0) {
@@ -1344,9 +1378,9 @@ BandResult RingBand::run() {
                            format_point(p) + ")",
                        lower_[far].p);
   }
-  // Again for the back pointers, expanding only the states that can lie on
-  // a path worth `best` (the values of those are unchanged, see solve).
-  solve(best_x, true, std::nextafter(best, kUnreached));
+  // Otherwise again for the back pointers, expanding only the states that
+  // can lie on a path worth `best` (the values of those are unchanged).
+  if (!back_of_best) solve(best_x, true, std::nextafter(best, kUnreached));
   return reconstruct(best_x);
 }
 
