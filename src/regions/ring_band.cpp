@@ -194,7 +194,16 @@ class RingBand {
   };
 
   void walk_ring();
-  Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const;
+  // The nearest point of this ring to p, from the edge lists of p's leaf
+  // or, if it lists no edge of the ring, of the nearest ancestor that does
+  // (every ring edge if none); nearby_edges gets that list's ring edges.
+  Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const {
+    return nearest_accepted(p, nearby_edges, [](const Point&) { return true; });
+  }
+  // The same among the feet q with accept(q): from the first list (leaf,
+  // then ancestors) that has one; none (d infinite) if no ring edge has.
+  template <class Accept>
+  Foot nearest_accepted(const Point& p, std::vector<std::uint32_t>* nearby_edges, Accept accept) const;
   void build_upper();
   std::vector<std::vector<EdgeCandidate>> edge_candidates();
   void add_ring_points(std::size_t k, double theta);
@@ -332,28 +341,31 @@ void RingBand::walk_ring() {
   S_ = start_pos_.back();
 }
 
-RingBand::Foot RingBand::nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const {
+template <class Accept>
+RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint32_t>* nearby_edges,
+                                          Accept accept) const {
   const auto& qt = tree_.quadtree();
   Foot best;
   auto consider = [&](std::uint32_t e) {
     const detail::SegmentFoot f =
         detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
     const double d = dist(f.q, p);
-    if (d < best.d) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
+    if (d < best.d && accept(f.q)) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
   };
-  if (nearby_edges) nearby_edges->clear();
   // The nearest edge of a cell's (or an ancestor's) list is the nearest
   // edge: the list holds every edge within reach of the cell.
   for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
     bool any = false;
+    if (nearby_edges) nearby_edges->clear();
     for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
       if (b_.edges[e].ring != ring_) continue;
       any = true;
       if (nearby_edges) nearby_edges->push_back(e);
       consider(e);
     }
-    if (any) return best;
+    if (any && best.d < std::numeric_limits<double>::infinity()) return best;
   }
+  if (nearby_edges) nearby_edges->clear();
   for (std::uint32_t e : ring_edges_) consider(e);
   return best;
 }
@@ -398,21 +410,9 @@ RingBand::Foot RingBand::stair_foot(std::size_t i, const Foot& nearest) const {
   const Point& na = b_.vertices[ne.a];
   const Point& nb = b_.vertices[ne.b];
   if (!across({na.x + nearest.t * (nb.x - na.x), na.y + nearest.t * (nb.y - na.y)})) return nearest;
-  // The nearest foot on the band's side, from the lists of the leaf and
-  // its ancestors (the first list that has one); the nearest foot if none.
-  const auto& qt = tree_.quadtree();
-  for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
-    Foot best;
-    for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
-      if (b_.edges[e].ring != ring_) continue;
-      const detail::SegmentFoot sf =
-          detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
-      const double d = dist(sf.q, p);
-      if (d < best.d && !across(sf.q)) best = {static_cast<std::uint32_t>(order_of_edge_[e]), sf.t, d};
-    }
-    if (best.d < std::numeric_limits<double>::infinity()) return best;
-  }
-  return nearest;
+  // The nearest foot on the band's side; the nearest foot if none.
+  const Foot f = nearest_accepted(p, nullptr, [&](const Point& q) { return !across(q); });
+  return f.d < std::numeric_limits<double>::infinity() ? f : nearest;
 }
 
 // Wanted points on every ring edge (ring order): the feet and the
