@@ -59,16 +59,6 @@ class StageClock {
 
 using geometry::format_point;
 
-// Per ring: is every edge axis-parallel? Those rings take the rectilinear
-// construction (rect_band.hpp), all others the general band program
-// (ring_band.hpp).
-std::vector<bool> rectilinear_rings(const detail::Boundary& b) {
-  std::vector<bool> rect(b.num_rings, true);
-  for (std::uint32_t e = 0; e < b.edges.size(); ++e)
-    if (b.slanted(e)) rect[b.edges[e].ring] = false;
-  return rect;
-}
-
 // Largest cell side for the size options: interior triangles have edges up
 // to g*sqrt(2) and areas up to g^2/2; band triangles reach about 3 g.
 double max_cell_for(const Options& o) {
@@ -123,12 +113,12 @@ Result mesh(const Domain& domain, const Options& options) {
 
   std::vector<regions::BandResult> bands;
   bands.reserve(cls.stairs.size());
-  const std::vector<bool> rectilinear = rectilinear_rings(boundary);
+  const std::vector<bool> general = boundary.slanted_rings();
   regions::RingBandOptions band_options;
   band_options.cut_segments = reduced.cut_segment;
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(rectilinear[r] ? regions::rectilinear_band(tree, r, cls.stairs[r])
-                                   : regions::ring_band(tree, r, cls.stairs[r], band_options));
+    bands.push_back(general[r] ? regions::ring_band(tree, r, cls.stairs[r], band_options)
+                               : regions::rectilinear_band(tree, r, cls.stairs[r]));
   regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");

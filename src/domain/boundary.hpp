@@ -38,6 +38,14 @@ struct Boundary {
     const Point& q = vertices[edges[e].b];
     return p.x != q.x && p.y != q.y;
   }
+  // Per ring: does it have a slanted edge? Those rings are meshed by the
+  // general band program (ring_band.hpp), the others by rect_band.
+  std::vector<bool> slanted_rings() const {
+    std::vector<bool> r(num_rings, false);
+    for (std::uint32_t e = 0; e < edges.size(); ++e)
+      if (slanted(e)) r[edges[e].ring] = true;
+    return r;
+  }
   // Does a slanted edge end at vertex v?
   bool slanted_vertex(std::uint32_t v) const { return slanted(prev_edge[v]) || slanted(next_edge[v]); }
   bool edges_adjacent(std::uint32_t e, std::uint32_t f) const {

@@ -76,6 +76,7 @@ class Classifier {
   Classifier(FeatureTree& ft, const ClassifyOptions& o) : ft_(ft), qt_(ft.quadtree()), opt_(o) {
     // Per edge: its clearance in cell sides (ClassifyOptions).
     const auto& b = ft_.boundary();
+    general_ring_ = b.slanted_rings();
     edge_alpha_.resize(b.edges.size(), opt_.alpha);
     for (std::uint32_t e = 0; e < b.edges.size(); ++e) {
       if (!b.slanted(e)) continue;
@@ -148,6 +149,7 @@ class Classifier {
   std::vector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
   std::vector<std::uint8_t> reflex_;
   std::vector<double> edge_alpha_;              // per boundary edge: its clearance in cell sides
+  std::vector<bool> general_ring_;              // per ring: meshed by the general band program
   std::vector<std::uint8_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
@@ -436,14 +438,22 @@ Classification Classifier::run() {
     // (square_with_crack.txt's thin slit gives every band cell along it an
     // interior-able child; without a limit the classifier gave up after 400
     // rounds). Rectilinear rings (rect_band) keep their tree: only leaves
-    // near a slanted edge split.
+    // near an edge of a ring with slanted edges split, its axis-parallel
+    // edges included, since the general band meshes them too (CG:SHOP
+    // simple-polygon_100_6101abad had no band under a horizontal edge while
+    // only slanted edges counted; ring_band_test.cpp). That costs triangles
+    // where the crawl follows such an edge: polygon_test_02.dat 2,043 ->
+    // 8,280, square_with_crack.txt 15,905 -> 34,858; excluding crossed
+    // leaves there keeps those counts but loses a census case.
     {
       std::vector<std::pair<std::uint32_t, int>> teeth;  // cell, generation of its trigger
       const auto& bd = ft_.boundary();
       for (std::uint32_t c : leaves_) {
         if (interior_[c] || !in_domain(c)) continue;
         const auto near = ft_.edges_near(c);
-        if (std::none_of(near.begin(), near.end(), [&](std::uint32_t e) { return bd.slanted(e); })) continue;
+        if (std::none_of(near.begin(), near.end(),
+                         [&](std::uint32_t e) { return general_ring_[bd.edges[e].ring]; }))
+          continue;
         const double g = qt_.size(qt_.cells()[c].key);
         // A leaf that the ring crosses (distance 0) counts too: there the
         // staircase stays a whole coarse cell away from the ring beside the

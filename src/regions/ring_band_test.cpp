@@ -27,6 +27,25 @@ Domain square_with_crack() {
   return Domain::from_rings({{{0, 0}, {1, 0}, {1, 1}, {0.5001, 1}, {0.5, 0.5}, {0.4999, 1}, {0, 1}}});
 }
 
+// poly2tri's testbed/data/polygon_test_02.dat (jhasse/poly2tri; in
+// ../shared/data as poly2tri/polygon_test_02.dat): a rectangle with a
+// slanted notch in its bottom side.
+Domain poly2tri_polygon_test_02() {
+  return Domain::from_rings({{{0.9636984967276516, 0.7676550649687783},
+                              {0.9636984967276516, -0.7676550649687641},
+                              {-0.3074475690811459, -0.7676550649687641},
+                              {0.09401654924378076, -0.2590574983578904},
+                              {0.10567230819363671, -0.09864698028880525},
+                              {-0.03901177977841874, -0.028405214140875046},
+                              {-0.428964921810446, -0.08483619470406722},
+                              {-0.5128305980156834, -0.12847817634298053},
+                              {-0.5512747518916774, -0.2148501697175078},
+                              {-0.5917836778064418, -0.7037530067555622},
+                              {-0.5520451065921502, -0.7676550649687641},
+                              {-0.9636984967276516, -0.7676550649687641},
+                              {-0.9636984967276516, 0.767655064968778}}});
+}
+
 // CDT's tests/inputs/"Capital A.txt" (artem-ogre/CDT, MPL-2.0; in
 // ../shared/data as cdt/Capital_A.txt): the letter A with its triangular
 // hole.
@@ -94,14 +113,16 @@ void expect_nice_mesh(const Domain& d) {
   EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
 }
 
-// In the letter A the staircase meets a wall of two small cell sides
-// beside a coarse band cell; the band behind the wall's lower side has no
-// point a non-obtuse triangle on it could use. Without the square step the
-// program finds no band; with it the band is found and verified (ring_band
-// verifies every band it returns). (Until the teeth that the ring crosses,
-// classify.cpp, the crack's mouth below was such a place too.)
-TEST(RingBandSquareStep, CapitalANeedsIt) {
-  const Domain d = capital_a();
+// In polygon_test_02.dat the staircase meets a wall of two small cell
+// sides beside a coarse band cell; the band behind the wall's lower side
+// has no point a non-obtuse triangle on it could use. Without the square
+// step the program finds no band; with it the band is found and verified
+// (ring_band verifies every band it returns). (The crack's mouth below was
+// such a place until the teeth that the ring crosses, and the letter A
+// until the tooth rule covered the axis-parallel edges of slanted rings;
+// of the 52 shared-data files that mesh, this one alone needs the step.)
+TEST(RingBandSquareStep, PolygonTest02NeedsIt) {
+  const Domain d = poly2tri_polygon_test_02();
   RingBandOptions without;
   without.square_steps = false;
   EXPECT_THROW(bands_and_wedges(d, without), MeshingError);
@@ -110,6 +131,8 @@ TEST(RingBandSquareStep, CapitalANeedsIt) {
 }
 
 TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
+
+TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
 
 // Without the end clearance on the cut A B the band puts a point close to
 // A or B beside much longer intervals (the projection of a staircase
@@ -125,6 +148,40 @@ TEST(RingBandCutEnds, AcuteCutNeedsEndClearance) {
   EXPECT_NO_THROW(bands_and_wedges(d, RingBandOptions{}));
   expect_nice_mesh(d);
 }
+
+// CG:SHOP 2025 instance simple-polygon_100_6101abad (region boundary, no
+// constraints; in ../shared/data as
+// cgshop2025/instances/simple-polygon_100_6101abad.instance.json, from
+// JacobusTheSecond/nonObtuseTri, published by the CG:SHOP 2025 organisers).
+Domain cgshop_simple_polygon_100() {
+  return Domain::from_rings(
+      {{{10375, 4650}, {10375, 4850}, {10275, 4650}, {10075, 4650}, {10075, 4850}, {10175, 5150},
+        {10375, 5150}, {10175, 5350}, {9875, 5650},  {10275, 5650}, {10375, 5850}, {10275, 6150},
+        {10075, 6150}, {9775, 5850},  {9675, 5850},  {9675, 6150},  {9775, 6150},  {9825, 7500},
+        {10075, 7600}, {9825, 7700},  {9825, 8050},  {10075, 8300}, {10175, 8300}, {10175, 8600},
+        {10075, 8600}, {9975, 8750},  {9675, 8300},  {4875, 6100},  {4225, 4850},  {3825, 5150},
+        {3725, 5150},  {3925, 5650},  {4025, 5650},  {4225, 5650},  {4225, 5850},  {4125, 5850},
+        {4025, 5850},  {3825, 6150},  {3925, 7600},  {4025, 8300},  {4225, 8600},  {4025, 8600},
+        {3825, 8750},  {3825, 8600},  {3725, 8300},  {3675, 8050},  {3675, 7850},  {3525, 6650},
+        {3425, 6450},  {3725, 5850},  {3725, 5650},  {3625, 5350},  {3525, 5150},  {3625, 4850},
+        {3725, 4850},  {3825, 4850},  {3825, 4650},  {3725, 4650},  {3625, 4650},  {3625, 4350},
+        {3525, 4350},  {3525, 3850},  {3625, 3650},  {3725, 3350},  {3925, 3350},  {4125, 3350},
+        {3925, 3650},  {4025, 3650},  {4125, 3650},  {4225, 3650},  {4225, 3850},  {3725, 4150},
+        {3925, 4150},  {4125, 4150},  {4225, 4150},  {9675, 5150},  {9875, 5150},  {9975, 4850},
+        {9775, 4850},  {9875, 4650},  {9775, 4350},  {9675, 4350},  {9875, 3850},  {9675, 3650},
+        {9675, 3200},  {9775, 3200},  {10075, 3350}, {10175, 3350}, {10375, 3350}, {11125, 3750},
+        {11125, 4050}, {10375, 3650}, {10175, 3650}, {10075, 3650}, {10175, 3850}, {10075, 3850},
+        {9975, 3850},  {10075, 4150}, {10075, 4350}, {10375, 4350}}});
+}
+
+// A ring with slanted edges takes the general band on every edge, its
+// axis-parallel ones included, so the tooth rule (classify.cpp) must split
+// the coarse band leaves beside those too. Under the horizontal edge
+// (10275, 4650)-(10075, 4650) a band leaf of side 8 beside interior leaves
+// of side 4 kept the staircase 10 below the ring, then 2 below it past a
+// wall 8 high: no band ("past the staircase point (10256, 4648)") while
+// the rule looked at slanted edges only.
+TEST(RingBandTeeth, AxisParallelEdgeOfSlantedRing) { expect_nice_mesh(cgshop_simple_polygon_100()); }
 
 }  // namespace
 }  // namespace nicemesh::regions
