@@ -209,7 +209,11 @@ TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
   EXPECT_GT(sum.meshed + sum.unsupported + sum.refused + sum.rejected, 50u);
   // The files that mesh today (README "What works today"): the floor, so
   // that an engine change that loses one fails here.
-  EXPECT_GE(sum.meshed, 49u);
+  EXPECT_GE(sum.meshed, 52u);
+  // No clean polygon is refused by the engine any more (the last three,
+  // CG:SHOP simple polygons, mesh since the tooth rule covers axis-parallel
+  // edges of rings with slanted ones).
+  EXPECT_EQ(sum.refused, 0u);
 }
 
 }  // namespace

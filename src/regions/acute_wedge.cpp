@@ -76,10 +76,22 @@ struct StripPlan {
   double cot = kInfeasible;
 };
 
+// A second family of near lines: the same blends, each interior near
+// point then moved into the middle of its far interval, at least this
+// fraction of the interval from either end. With uneven far intervals (the
+// band puts 8:1 spacings on A B where cell sizes change along the cut) no
+// single blend fits both ends: the midpoints leave the long end interval
+// half a far interval longer at every strip (poly2tri stalactite.dat's
+// 30-degree vertex: 28.8 -> 33.4 -> 38.1, 18.96 degrees), the uniform
+// spread puts near points outside their far intervals. Clamping the blend
+// into each interval keeps it as even as the far line allows (25.43).
+constexpr double kNearClamp = 0.2;
+
 // The near points for height h: ends on the legs, interior ones
-// a blend of the uniform spread and the far intervals' midpoints.
+// a blend of the uniform spread and the far intervals' midpoints, clamped
+// into the middle of their far interval if clamp > 0 (kNearClamp).
 void place_near(const std::vector<double>& far, double y_far, const Legs& legs, double h, double blend,
-                std::vector<double>& near) {
+                double clamp, std::vector<double>& near) {
   const std::size_t n = far.size() - 1;
   near.resize(n);
   const double y_near = y_far - h;
@@ -90,6 +102,10 @@ void place_near(const std::vector<double>& far, double y_far, const Legs& legs, 
         near[0] + (near[n - 1] - near[0]) * static_cast<double>(k) / static_cast<double>(n - 1);
     const double midpoint = 0.5 * (far[k] + far[k + 1]);
     near[k] = (1 - blend) * uniform + blend * midpoint;
+    if (clamp > 0) {
+      const double l = far[k + 1] - far[k];
+      near[k] = std::clamp(near[k], far[k] + clamp * l, far[k + 1] - clamp * l);
+    }
   }
 }
 
@@ -110,20 +126,23 @@ std::vector<double> strip_heights(const std::vector<double>& far, double y_far, 
   return heights;
 }
 
-// The best feasible strip for each blend (different blends leave different
-// near lines, which is what the next strip sees), best first.
+// The best feasible strip for each blend, unclamped and clamped (different
+// blends leave different near lines, which is what the next strip sees),
+// best first.
 std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y_far, const Legs& legs,
                                         int height_count, int blend_count) {
   const std::size_t n = far.size() - 1;
   if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
-  std::vector<StripPlan> best(static_cast<std::size_t>(blend_count));
+  const int families = n <= 2 ? 1 : 2;
+  std::vector<StripPlan> best(static_cast<std::size_t>(blend_count * families));
   StripPlan trial;
   for (const double h : strip_heights(far, y_far, legs, height_count)) {
-    for (int b = 0; b < blend_count; ++b) {
+    for (int slot_index = 0; slot_index < blend_count * families; ++slot_index) {
+      const int b = slot_index % blend_count;
       const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
-      place_near(far, y_far, legs, h, blend, trial.near);
+      place_near(far, y_far, legs, h, blend, slot_index < blend_count ? 0.0 : kNearClamp, trial.near);
       const double cot = strip_cot(far, trial.near, h);
-      StripPlan& slot = best[static_cast<std::size_t>(b)];
+      StripPlan& slot = best[static_cast<std::size_t>(slot_index)];
       if (cot < slot.cot) {
         slot.cot = cot;
         slot.h = h;

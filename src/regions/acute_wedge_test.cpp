@@ -336,6 +336,35 @@ TEST(AcuteWedge, OneDegreeTwoIntervals) {
   EXPECT_GE(w.min_angle_off_apex, kWorstAngle);
 }
 
+// Uneven points on A B, as the band leaves them where cell sizes change
+// along the cut: poly2tri's stalactite.dat (../shared/data/poly2tri, from
+// the poly2tri test data) has a 30.26 degree vertex at (350, 500) whose cut
+// got these 12 intervals, 5.7 to 28.8 long, once the tooth rule split band
+// leaves along its vertical edge. Blends of the uniform spread and the far
+// midpoints alone made the long end interval grow from strip to strip
+// (28.8, 33.4, 38.1) and the wedge kept 18.96 degrees; near points clamped
+// into the middle of their far intervals (kNearClamp) keep 25.4.
+TEST(AcuteWedge, UnevenBandPointsOnAB) {
+  const double intervals[] = {5.74, 7, 14.2, 11.4, 13.4, 10.9, 8.29, 14, 16.6, 28.1, 21.6, 28.8};
+  double total = 0;
+  for (const double l : intervals) total += l;
+  const double half = 0.5 * 30.26 * kDeg;
+  const double leg = total / (2 * std::sin(half));
+  const Point v{350, 500};
+  const Point a{v.x + leg * std::cos(half), v.y + leg * std::sin(half)};
+  const Point b{v.x + leg * std::cos(-half), v.y + leg * std::sin(-half)};
+  std::vector<Point> ab{a};
+  double run = 0;
+  for (std::size_t k = 0; k + 1 < std::size(intervals); ++k) {
+    run += intervals[k];
+    ab.push_back(geometry::point_on_segment(a, b, run / total, 1e-9).p);
+  }
+  ab.push_back(b);
+  const AcuteWedge w = acute_vertex_wedge(v, ab);
+  std::printf("uneven A B (12 intervals, 30.26 degrees): %.3f\n", w.min_angle_off_apex);
+  EXPECT_GE(w.min_angle_off_apex, 24.0);
+}
+
 // Both orientations of (v, A, B) give mirrored meshes of the same quality.
 TEST(AcuteWedge, MirroredInputGivesSameQuality) {
   std::mt19937_64 rng(7);

@@ -44,10 +44,13 @@ constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // but two (theta 31 offset 0, whose 59-degree corner is cut and the wedge
 // fails, and one more of theta 30-45) and the 1-degree vertex again; the
 // clearance of 1.5 cells from reflex slanted vertices (classify.hpp)
-// meshes the 355-degree vertex at phi 31 too.
+// meshes the 355-degree vertex at phi 31 too. The last two size-change
+// cases mesh since the tooth rule covers the axis-parallel edges of rings
+// with slanted ones and the wedge's near lines can be clamped into their
+// far intervals (acute_wedge.cpp, kNearClamp): every case meshes.
 constexpr int kEdgeFloor = 364;        // of 364
 constexpr int kVertexFloor = 56;       // of 56
-constexpr int kSizeChangeFloor = 180;  // of 182
+constexpr int kSizeChangeFloor = 182;  // of 182
 
 struct Row {
   std::string name;
