@@ -467,7 +467,7 @@ Classification Classifier::run() {
         bool child_interior = false;
         for (int q = 0; q < 4 && !child_interior; ++q) {
           const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
-          if (clear_of_edges(ft_.edges_near(c), clo, g / 2) &&
+          if (clear_of_edges(near, clo, g / 2) &&
               (!crossed || ft_.point_status({clo.x + g / 4, clo.y + g / 4}, c) == CentreStatus::inside))
             child_interior = true;
         }

@@ -355,15 +355,13 @@ RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint3
   // The nearest edge of a cell's (or an ancestor's) list is the nearest
   // edge: the list holds every edge within reach of the cell.
   for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
-    bool any = false;
     if (nearby_edges) nearby_edges->clear();
     for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
       if (b_.edges[e].ring != ring_) continue;
-      any = true;
       if (nearby_edges) nearby_edges->push_back(e);
       consider(e);
     }
-    if (any && best.d < std::numeric_limits<double>::infinity()) return best;
+    if (best.d < std::numeric_limits<double>::infinity()) return best;  // some ring edge, accepted
   }
   if (nearby_edges) nearby_edges->clear();
   for (std::uint32_t e : ring_edges_) consider(e);
@@ -1145,8 +1143,8 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   // lower moves go forward, so no state after it is reached once the loop
   // passes it. Later starts (with a high bar) mostly die within a few
   // nodes; their solves end there instead of scanning the whole ring.
-  std::size_t frontier = 0;
-  for (std::size_t k = 0; k <= last && k <= frontier; ++k) {
+  std::size_t frontier = 0;  // at most last: lower moves go to nodes of the ring
+  for (std::size_t k = 0; k <= frontier; ++k) {
     if (hi_[k] < lo_[k]) continue;
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
@@ -1205,7 +1203,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       }
     }
   }
-  written_end_ = static_cast<std::size_t>(base_[std::min(frontier, last) + 1]);
+  written_end_ = static_cast<std::size_t>(base_[frontier + 1]);
   const std::int64_t e = at(last, x0 + m_);
   return e < 0 ? kUnreached : value_[static_cast<std::size_t>(e)];
 }
