@@ -369,12 +369,24 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // band-side feet of the staircase vertices (ring_band.cpp, stair_foot;
   // before them, no band where the interior between two teeth of the comb
   // is a few cells wide).
-  const std::vector<Case> cases{{Family::moderate, 1008}, {Family::moderate, 1011}, {Family::moderate, 1032},
-                                {Family::moderate, 1065}, {Family::moderate, 1092}, {Family::spike, 5000},
-                                {Family::spike, 5010},    {Family::spike, 5011},    {Family::spike, 5014},
-                                {Family::spike, 5016},    {Family::spike, 5021},    {Family::moderate, 1006},
-                                {Family::moderate, 1024}, {Family::spiral, 7009},   {Family::slit, 7002},
-                                {Family::comb, 7014},     {Family::comb, 7015}};
+  // Offset by 1e6 (seed % 3 == 1) with cells of about 1e-3, a rounded ring
+  // point tips a right angle by some 1e-6 degrees, beyond G2's 1e-7: spike
+  // 5005, comb 7006 and near-collinear 7006 need the certified rounding of
+  // ring_band.cpp (certify_ring_points; before it, angles below 20 or no
+  // band), near-collinear 7003 its rule of no allowance at fixed corners
+  // (a nearly straight vertex split in two halves of 90.00003 degrees),
+  // spike 7000 its moves of points on a cut segment.
+  const std::vector<Case> cases{{Family::spike, 5005},          {Family::comb, 7006},
+                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
+                                {Family::spike, 7000},          {Family::moderate, 1008},
+                                {Family::moderate, 1011},       {Family::moderate, 1032},
+                                {Family::moderate, 1065},       {Family::moderate, 1092},
+                                {Family::spike, 5000},          {Family::spike, 5010},
+                                {Family::spike, 5011},          {Family::spike, 5014},
+                                {Family::spike, 5016},          {Family::spike, 5021},
+                                {Family::moderate, 1006},       {Family::moderate, 1024},
+                                {Family::spiral, 7009},         {Family::slit, 7002},
+                                {Family::comb, 7014},           {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

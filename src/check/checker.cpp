@@ -167,13 +167,7 @@ struct HalfEdge {
 
 // delta(a, b) of the boundary tolerance: 4 ulp of the largest coordinate
 // magnitude of the segment's ends (a power of two, so exact).
-double boundary_tolerance(const Point& a, const Point& b) {
-  const double largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
-  int exponent = 0;
-  std::frexp(largest, &exponent);  // largest = f 2^exponent, f in [0.5, 1)
-  const double ulp = std::max(std::ldexp(1.0, exponent - 53), std::numeric_limits<double>::denorm_min());
-  return 4 * ulp;
-}
+double boundary_tolerance(const Point& a, const Point& b) { return 4 * geometry::largest_ulp(a, b); }
 
 // Where a point off the exact segment stands relative to the tolerance.
 struct OffsetTest {
@@ -187,13 +181,10 @@ OffsetTest test_offset(const Point& p, const Point& a, const Point& b, double de
   OffsetTest result;
   result.in_slab = geometry::dot_sign4(p, a, b, a) > 0 && geometry::dot_sign4(p, b, a, b) > 0;
   if (!result.in_slab) return result;
+  result.accepted = geometry::within_distance_of_segment(p, a, b, delta);
   const mpq_class dx = mpq_class(b.x) - mpq_class(a.x), dy = mpq_class(b.y) - mpq_class(a.y);
   const mpq_class cross = dx * (mpq_class(p.y) - mpq_class(a.y)) - dy * (mpq_class(p.x) - mpq_class(a.x));
-  const mpq_class length_squared = dx * dx + dy * dy;
-  const mpq_class cross_squared = cross * cross;
-  const mpq_class delta_squared = mpq_class(delta) * mpq_class(delta);
-  result.accepted = cross_squared <= delta_squared * length_squared;
-  const mpq_class offset_squared = cross_squared / length_squared;
+  const mpq_class offset_squared = cross * cross / (dx * dx + dy * dy);
   result.offset = std::sqrt(offset_squared.get_d());
   return result;
 }

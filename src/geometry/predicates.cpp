@@ -216,6 +216,20 @@ bool obtuse_beyond_tolerance(const Point& o, const Point& a, const Point& b) {
   return qd * qd > mpq_class(kSin2RightAngleTolerance) * qn;
 }
 
+double largest_ulp(const Point& a, const Point& b) {
+  const double largest = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y)});
+  int exponent = 0;
+  std::frexp(largest, &exponent);  // largest = f 2^exponent, f in [0.5, 1)
+  return std::max(std::ldexp(1.0, exponent - 53), std::numeric_limits<double>::denorm_min());
+}
+
+bool within_distance_of_segment(const Point& p, const Point& a, const Point& b, double delta) {
+  if (dot_sign4(p, a, b, a) <= 0 || dot_sign4(p, b, a, b) <= 0) return false;
+  const mpq_class dx = mpq_class(b.x) - mpq_class(a.x), dy = mpq_class(b.y) - mpq_class(a.y);
+  const mpq_class cross = dx * (mpq_class(p.y) - mpq_class(a.y)) - dy * (mpq_class(p.x) - mpq_class(a.x));
+  return cross * cross <= mpq_class(delta) * mpq_class(delta) * (dx * dx + dy * dy);
+}
+
 int compare_squared_distance(const Point& a, const Point& b, const Point& c, const Point& d) {
   mpq_class dx1 = mpq_class(a.x) - mpq_class(b.x), dy1 = mpq_class(a.y) - mpq_class(b.y);
   mpq_class dx2 = mpq_class(c.x) - mpq_class(d.x), dy2 = mpq_class(c.y) - mpq_class(d.y);

@@ -35,6 +35,16 @@ constexpr double kRightAngleToleranceDeg = 1e-7;
 // tolerance).
 bool obtuse_beyond_tolerance(const Point& o, const Point& a, const Point& b);
 
+// One ulp of the largest coordinate magnitude of a and b (a power of two, so
+// exact): the scale of the rounding of points computed on segment a b.
+double largest_ulp(const Point& a, const Point& b);
+
+// True iff p lies strictly between the perpendiculars to segment a b at a
+// and at b, and within distance delta of the line a b (exact: cross(b - a,
+// p - a)^2 <= delta^2 |b - a|^2 in rationals). The checker's boundary
+// tolerance for rounded Steiner points (check/checker.cpp).
+bool within_distance_of_segment(const Point& p, const Point& a, const Point& b, double delta);
+
 // Sign of (a - b) . (c - d): general form of dot_sign.
 int dot_sign4(const Point& a, const Point& b, const Point& c, const Point& d);
 

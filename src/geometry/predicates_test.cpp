@@ -103,5 +103,32 @@ TEST(Predicates, RightAngleToleranceAgreesWithGmpNearTheBound) {
   }
 }
 
+TEST(Predicates, LargestUlpIsThePowerOfTwoOfTheLargestCoordinate) {
+  EXPECT_EQ(largest_ulp({1, 0}, {0, 0.5}), std::ldexp(1.0, -52));
+  EXPECT_EQ(largest_ulp({0.75, -1e6}, {2, 3}), std::ldexp(1.0, 20 - 53));  // 2^19 <= 1e6 < 2^20
+  EXPECT_EQ(largest_ulp({1e6, 0}, {0, 0}), std::nextafter(1e6, 2e6) - 1e6);
+  EXPECT_GT(largest_ulp({0, 0}, {0, 0}), 0);
+}
+
+TEST(Predicates, WithinDistanceOfSegmentIsExact) {
+  // Segment (0, 0) -> (4, 3), length 5: p = (2, 1.5) + s (-0.6, 0.8) is at
+  // distance |s| from its line.
+  const Point a{0, 0}, b{4, 3};
+  EXPECT_TRUE(within_distance_of_segment({2, 1.5}, a, b, 0));
+  EXPECT_TRUE(within_distance_of_segment({2 - 0.6 * 0.5, 1.5 + 0.8 * 0.5}, a, b, 0.5));
+  EXPECT_FALSE(within_distance_of_segment({2 - 0.6 * 0.5, 1.5 + 0.8 * 0.5}, a, b, 0.49));
+  EXPECT_FALSE(within_distance_of_segment({2 + 0.6 * 0.5, 1.5 - 0.8 * 0.5}, a, b, 0.49));
+  // Outside the slab, or at an end, it is not near the segment.
+  EXPECT_FALSE(within_distance_of_segment({-0.1, 0}, a, b, 1));
+  EXPECT_FALSE(within_distance_of_segment(a, a, b, 1));
+  EXPECT_FALSE(within_distance_of_segment({4.1, 3}, a, b, 1));
+  // One ulp off a slanted segment at 1e6: within 1 ulp, not within half.
+  const Point c{1e6, 1e6}, d{1e6 + 1, 1e6 + 1};
+  const double ulp = largest_ulp(c, d);
+  const Point off{1e6 + 0.5, std::nextafter(1e6 + 0.5, 2e6)};  // distance ulp / sqrt(2)
+  EXPECT_TRUE(within_distance_of_segment(off, c, d, ulp));
+  EXPECT_FALSE(within_distance_of_segment(off, c, d, ulp / 2));
+}
+
 }  // namespace
 }  // namespace nicemesh::geometry

@@ -62,7 +62,12 @@ constexpr auto kRightAngles = geometry::RightAngles::within_tolerance;
 // here. Only where squared lengths underflow could it reject a nice
 // triangle; that loses a candidate, never correctness (every band is
 // verified exactly before it is used).
-bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
+//
+// With a rounding allowance r (RingBand::rounding_, 0 unless the ring's
+// coordinates are large against its cells) a corner passes while its dot is
+// at least -r times its longer leg, and the filter keeps a margin of twice
+// that.
+bool certainly_not_nice(const Point& a, const Point& b, const Point& c, double rounding = 0) {
   const double abx = b.x - a.x, aby = b.y - a.y, bcx = c.x - b.x, bcy = c.y - b.y, cax = a.x - c.x,
                cay = a.y - c.y;
   const double ab2 = abx * abx + aby * aby, bc2 = bcx * bcx + bcy * bcy, ca2 = cax * cax + cay * cay;
@@ -70,8 +75,33 @@ bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
   if (cross < 0 && cross * cross > 1e-20 * ab2 * ca2) return true;
   // Corner dots: at a, (b - a).(c - a) = -(ab . ca); similarly at b and c.
   const double da = -(abx * cax + aby * cay), db = -(abx * bcx + aby * bcy), dc = -(bcx * cax + bcy * cay);
-  return (da < 0 && da * da > 1e-16 * ab2 * ca2) || (db < 0 && db * db > 1e-16 * ab2 * bc2) ||
-         (dc < 0 && dc * dc > 1e-16 * bc2 * ca2);
+  const double r2 = 4 * rounding * rounding;
+  auto beyond = [r2](double d, double l1, double l2) {
+    return d < 0 && d * d > 1e-16 * l1 * l2 && d * d > r2 * std::max(l1, l2);
+  };
+  return beyond(da, ab2, ca2) || beyond(db, ab2, bc2) || beyond(dc, bc2, ca2);
+}
+
+// Non-obtuse up to the rounding of the ring points: counter-clockwise
+// (exact), and at each corner o with legs u, v within G2's tolerance or,
+// if o is a movable ring point (bit 0, 1, 2 of `movable` for a, b, c), with
+// u . v >= -rounding max(|u|, |v|) (floating point): moving o by `rounding`
+// turns its shorter leg by at most rounding / min(|u|, |v|). At a fixed
+// corner (an input vertex, a staircase point) no allowance: moving its
+// neighbours could not open an angle that several triangles share (the
+// halves of a vertex of 180.00006 degrees). Only the program's choices use
+// it; certify_ring_points then moves the ring points so that the triangles
+// hold G2 exactly as verify checks it.
+bool nice_up_to_rounding(const Point& a, const Point& b, const Point& c, double rounding, unsigned movable) {
+  if (geometry::orient2d(a, b, c) <= 0) return false;
+  auto corner = [rounding](const Point& o, const Point& p, const Point& q, bool moves) {
+    if (!geometry::obtuse_beyond_tolerance(o, p, q)) return true;
+    if (!moves) return false;
+    const double ux = p.x - o.x, uy = p.y - o.y, vx = q.x - o.x, vy = q.y - o.y;
+    return -(ux * vx + uy * vy) <= rounding * std::max(std::hypot(ux, uy), std::hypot(vx, vy));
+  };
+  return corner(a, b, c, (movable & 1u) != 0) && corner(b, c, a, (movable & 2u) != 0) &&
+         corner(c, a, b, (movable & 4u) != 0);
 }
 
 // The program's score of a triangle: its smallest angle (the corner `skip`
@@ -80,11 +110,14 @@ bool certainly_not_nice(const Point& a, const Point& b, const Point& c) {
 // raise a state the program already reached with `floor`, so it scores -1
 // before the exact tests, which cost most of the program's time; the
 // choices are the same as without the floor.
-float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1,
-                     float floor = kUnreached) {
-  if (certainly_not_nice(a, b, c)) return kUnreached;
+float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1, float floor = kUnreached,
+                     double rounding = 0, unsigned movable = 0) {
+  if (certainly_not_nice(a, b, c, rounding)) return kUnreached;
   const auto score = static_cast<float>(geometry::min_angle_deg(a, b, c, skip));
-  if (score <= floor || !geometry::nice_triangle(a, b, c, kRightAngles)) return kUnreached;
+  if (score <= floor) return kUnreached;
+  if (movable != 0 && rounding > 0 ? !nice_up_to_rounding(a, b, c, rounding, movable)
+                                   : !geometry::nice_triangle(a, b, c, kRightAngles))
+    return kUnreached;
   return score;
 }
 
@@ -99,10 +132,14 @@ float triangle_score(const Point& a, const Point& b, const Point& c, int skip = 
 // half of the calls, which cost most of the band's time.
 class UpperStepFilter {
  public:
-  UpperStepFilter(const Point& u, const Point& l, double reach) : u_(u), l_(l), reach_(reach) {
+  UpperStepFilter(const Point& u, const Point& l, double reach, double rounding = 0)
+      : u_(u), l_(l), reach_(reach) {
     const double ul = std::hypot(l.x - u.x, l.y - u.y);
-    margin_u_ = 1e-6 * ul * reach;
-    margin_l_ = 1e-6 * ul * (reach + ul);  // |wL| <= |wu| + |uL| within the reach
+    // Plus twice triangle_score's rounding allowance (its longer leg is at
+    // most reach + ul).
+    margin_u_ = 1e-6 * ul * reach + 2 * rounding * (reach + ul);
+    margin_l_ =
+        1e-6 * ul * (reach + ul) + 2 * rounding * (reach + ul);  // |wL| <= |wu| + |uL| within the reach
   }
   bool rejects(const Point& w) const {
     if (farther_than(u_, w, reach_)) return true;
@@ -128,6 +165,7 @@ struct UpperPoint {
   float theta = 0;           // a ring point: the vertex's interior angle
   bool optional = false;
   bool cuttable = false;  // an acute vertex: the band may cut it off
+  bool movable = false;   // rounded: a point on a slanted edge or a fan's ring point (certify_ring_points)
 };
 
 struct LowerNode {
@@ -284,6 +322,8 @@ class RingBand {
   std::int64_t state(std::size_t k, std::int64_t x) const { return base_[k] + (x - lo_[k]); }
   BandResult reconstruct(std::int64_t x0);
   void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
+  void certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
+                           const std::vector<std::int64_t>& used_x) const;
 
   const quadtree::FeatureTree& tree_;
   const detail::Boundary& b_;
@@ -314,6 +354,12 @@ class RingBand {
   std::unique_ptr<Back[]> back_;   // per state; written with every value of a keep_back solve
   std::vector<double> stair_pos_;  // per original staircase index
   double grid_ = 0;
+  // The program's rounding allowance (see nice_up_to_rounding), a length:
+  // 0 unless a rounded ring point can tip a right angle by more than G2's
+  // tolerance, i.e. unless 4 ulp of the ring's largest coordinate over its
+  // smallest cell exceeds sin(1e-7 degrees) (coordinates offset by 1e6
+  // with cells of 1e-3, say). Set by run.
+  double rounding_ = 0;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> stair_grid_;
   std::uint64_t grid_key(double x, double y) const {
     const auto i = static_cast<std::int64_t>(std::floor(x / grid_)),
@@ -537,6 +583,7 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
       rp.phi = static_cast<float>(phi);
       rp.theta = static_cast<float>(theta);
       rp.optional = true;
+      rp.movable = true;  // inside the domain, on no segment
       upper_.push_back(rp);
     }
   }
@@ -603,6 +650,9 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
     ep.pos = start_pos_[k] + ec.t * len;
     ep.edge = e;
     ep.optional = true;
+    // (Points on a cut segment may move too: the acute wedge takes them
+    // from the band's ring pieces afterwards.)
+    ep.movable = !axis_edge;
     upper_.push_back(ep);
     last = ec.t;
     last_right = right;
@@ -1078,11 +1128,12 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   }
   const double reach = opt_.max_reach * lower_[node].g;
   if (farther_than(u.p, w.p, reach)) return kUnreached;
-  float s = triangle_score(u.p, w.p, L, -1, floor);
+  const unsigned mu = u.movable ? 1u : 0u, mw = w.movable ? 1u : 0u;
+  float s = triangle_score(u.p, w.p, L, -1, floor, rounding_, mu | mw << 1);
   if (s < 0 || covers_reflex(node, u.p, w.p, L)) return kUnreached;
   if (cut >= 0) {
     const Point& v = up(cut).p;
-    s = std::min(s, triangle_score(u.p, v, w.p, 1, floor));
+    s = std::min(s, triangle_score(u.p, v, w.p, 1, floor, rounding_, mu | mw << 2));
     if (s < 0) return kUnreached;
     if (out) out->push_back({u.p, v, w.p});
   }
@@ -1093,7 +1144,7 @@ float RingBand::upper_step(std::uint32_t node, std::int64_t x, std::int64_t y,
   const std::int32_t fan_vertex = cap >= 0 ? cap : (u.fan >= 0 && u.fan == w.fan ? u.fan : -1);
   if (fan_vertex >= 0) {
     const Point& v = b_.vertices[static_cast<std::uint32_t>(fan_vertex)];
-    s = std::min(s, triangle_score(v, w.p, u.p, -1, floor));
+    s = std::min(s, triangle_score(v, w.p, u.p, -1, floor, rounding_, mw << 1 | mu << 2));
     if (s < 0) return kUnreached;
     if (out) out->push_back({v, w.p, u.p});
   }
@@ -1107,7 +1158,7 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   const Point& a = lower_[node].p;
   const Point& c = lower_[mv.to].p;
   if (farther_than(a, U, opt_.max_reach * lower_[node].g)) return kUnreached;
-  float s = std::min(mv.extra, triangle_score(a, U, c, -1, floor));
+  float s = std::min(mv.extra, triangle_score(a, U, c, -1, floor, rounding_, up(x).movable ? 2u : 0u));
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
     out->push_back({a, U, c});
@@ -1169,7 +1220,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
-      const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g);
+      const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g, rounding_);
       for (std::int64_t y = x + 1; y <= limit; ++y) {
         const UpperPoint& uy = up(y);
         if (fan_from && uy.fan >= 0 && uy.phi - phi_from > 90 + kPhiMargin) {
@@ -1278,8 +1329,110 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
       r.used_midpoints.push_back({static_cast<std::uint32_t>(sv.owner), sv.owner_side});
     prev_stair = s;
   }
+  if (rounding_ > 0) certify_ring_points(r, boundary, used_x);
   verify(r, boundary);
   return r;
+}
+
+// Design notes section 4, certified rounding: the program accepted right
+// angles at rounded ring points up to rounding_ (nice_up_to_rounding); here
+// each ring point at which a triangle is obtuse beyond G2's tolerance moves
+// to one of the doubles next to it, within 2 ulp of its edge's line (half
+// the checker's boundary tolerance), where all of its triangles are
+// counter-clockwise and non-obtuse within the tolerance (exact). A right
+// angle at a foot has room on the side away from its neighbour along the
+// edge (a few ulps there make it acute by far less than the tolerance), so
+// a point nearby does. Nearest first; a few passes, since a move changes
+// the neighbours' angles by a few ulps too. If a triangle stays obtuse the
+// band is refused.
+void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
+                                   const std::vector<std::int64_t>& used_x) const {
+  // Movable point -> its ring edge, or kFree for a fan's ring point (inside
+  // the domain, so any double nearby will do).
+  constexpr std::uint32_t kFree = std::numeric_limits<std::uint32_t>::max();
+  std::unordered_map<PointKey, std::uint32_t, geometry::PointKeyHash> edge_of;
+  for (std::int64_t ux : used_x)
+    if (up(ux).movable) edge_of[key_of(up(ux).p)] = up(ux).fan >= 0 ? kFree : up(ux).edge;
+  std::unordered_map<PointKey, std::vector<std::uint32_t>, geometry::PointKeyHash> triangles_at;
+  for (std::uint32_t t = 0; t < r.triangles.size(); ++t)
+    for (const Point& q : r.triangles[t]) triangles_at[key_of(q)].push_back(t);
+  auto nice = [](const std::array<Point, 3>& t) {
+    return geometry::nice_triangle(t[0], t[1], t[2], kRightAngles);
+  };
+  // The doubles around p, nearest first (in ulps of each coordinate).
+  constexpr int kReach = 4;
+  std::vector<std::pair<int, int>> offsets;
+  for (int i = -kReach; i <= kReach; ++i)
+    for (int j = -kReach; j <= kReach; ++j)
+      if (i != 0 || j != 0) offsets.push_back({i, j});
+  std::stable_sort(offsets.begin(), offsets.end(), [](const auto& a, const auto& b) {
+    return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
+  });
+  auto step = [](double v, int n) {
+    for (; n > 0; --n) v = std::nextafter(v, std::numeric_limits<double>::infinity());
+    for (; n < 0; ++n) v = std::nextafter(v, -std::numeric_limits<double>::infinity());
+    return v;
+  };
+  auto try_move = [&](const Point& p) {
+    const auto e = edge_of.find(key_of(p));
+    if (e == edge_of.end()) return false;
+    const bool free = e->second == kFree;
+    const Point& a = b_.vertices[b_.edges[free ? 0 : e->second].a];
+    const Point& b = b_.vertices[b_.edges[free ? 0 : e->second].b];
+    const double delta = 2 * geometry::largest_ulp(a, b);
+    const std::vector<std::uint32_t> tris = triangles_at[key_of(p)];
+    for (const auto& [i, j] : offsets) {
+      const Point q{step(p.x, i), step(p.y, j)};
+      if (triangles_at.count(key_of(q)) || (!free && !geometry::within_distance_of_segment(q, a, b, delta)))
+        continue;
+      bool ok = true;
+      for (std::uint32_t t : tris) {
+        std::array<Point, 3> moved = r.triangles[t];
+        for (Point& c : moved)
+          if (c == p) c = q;
+        if (!nice(moved)) {
+          ok = false;
+          break;
+        }
+      }
+      if (!ok) continue;
+      for (std::uint32_t t : tris)
+        for (Point& c : r.triangles[t])
+          if (c == p) c = q;
+      for (auto& piece : r.ring_pieces) {
+        if (piece.a == p) piece.a = q;
+        if (piece.b == p) piece.b = q;
+      }
+      for (auto& [s, t] : boundary) {
+        if (s == p) s = q;
+        if (t == p) t = q;
+      }
+      edge_of[key_of(q)] = e->second;
+      edge_of.erase(key_of(p));
+      triangles_at[key_of(q)] = tris;
+      triangles_at.erase(key_of(p));
+      return true;
+    }
+    return false;
+  };
+  for (int pass = 0; pass < 4; ++pass) {
+    bool moved = false;
+    for (std::uint32_t t = 0; t < r.triangles.size(); ++t) {
+      if (nice(r.triangles[t])) continue;
+      for (int q = 0; q < 3 && !nice(r.triangles[t]); ++q) {
+        const Point p = r.triangles[t][static_cast<std::size_t>(q)];
+        moved = try_move(p) || moved;
+      }
+    }
+    if (!moved) break;
+  }
+  for (const auto& t : r.triangles)
+    if (!nice(t))
+      throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
+                             " near " + format_point(t[0]) +
+                             " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
+                             "against the cells there)",
+                         t[0]);
 }
 
 void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const {
@@ -1336,6 +1489,14 @@ BandResult RingBand::run() {
   walk_ring();
   build_upper();
   build_lower();
+  {
+    double ulp = 0, g_min = std::numeric_limits<double>::infinity();
+    for (std::uint32_t e : ring_edges_)
+      ulp = std::max(ulp, geometry::largest_ulp(b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]));
+    for (const LowerNode& n : lower_) g_min = std::min(g_min, n.g);
+    const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
+    rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
+  }
   // Start states: the upper points nearest the start vertex's ring position.
   std::vector<std::int64_t> starts;
   for (std::int64_t x = lo_[0]; x <= hi_[0]; ++x)
