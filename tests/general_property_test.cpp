@@ -375,18 +375,33 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // ring_band.cpp (certify_ring_points; before it, angles below 20 or no
   // band), near-collinear 7003 its rule of no allowance at fixed corners
   // (a nearly straight vertex split in two halves of 90.00003 degrees),
-  // spike 7000 its moves of points on a cut segment.
-  const std::vector<Case> cases{{Family::spike, 5005},          {Family::comb, 7006},
-                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-                                {Family::spike, 7000},          {Family::moderate, 1008},
-                                {Family::moderate, 1011},       {Family::moderate, 1032},
-                                {Family::moderate, 1065},       {Family::moderate, 1092},
-                                {Family::spike, 5000},          {Family::spike, 5010},
-                                {Family::spike, 5011},          {Family::spike, 5014},
-                                {Family::spike, 5016},          {Family::spike, 5021},
-                                {Family::moderate, 1006},       {Family::moderate, 1024},
-                                {Family::spiral, 7009},         {Family::slit, 7002},
-                                {Family::comb, 7014},           {Family::comb, 7015}};
+  // spike 7000 its moves of points on a cut segment; comb 5113 (a
+  // 2.9-degree tooth) the leg points rounded outward (round_to_side in
+  // acute_cut.cpp and acute_wedge.cpp; before it, the angle at the tip came
+  // out more than 1e-7 degrees below the input angle).
+  const std::vector<Case> cases{{Family::spike, 5005},
+                                {Family::comb, 7006},
+                                {Family::comb, 5113},
+                                {Family::near_collinear, 7006},
+                                {Family::near_collinear, 7003},
+                                {Family::spike, 7000},
+                                {Family::moderate, 1008},
+                                {Family::moderate, 1011},
+                                {Family::moderate, 1032},
+                                {Family::moderate, 1065},
+                                {Family::moderate, 1092},
+                                {Family::spike, 5000},
+                                {Family::spike, 5010},
+                                {Family::spike, 5011},
+                                {Family::spike, 5014},
+                                {Family::spike, 5016},
+                                {Family::spike, 5021},
+                                {Family::moderate, 1006},
+                                {Family::moderate, 1024},
+                                {Family::spiral, 7009},
+                                {Family::slit, 7002},
+                                {Family::comb, 7014},
+                                {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/segment_point.hpp"
+
 namespace nicemesh::geometry {
 namespace {
 
@@ -128,6 +130,29 @@ TEST(Predicates, WithinDistanceOfSegmentIsExact) {
   const Point off{1e6 + 0.5, std::nextafter(1e6 + 0.5, 2e6)};  // distance ulp / sqrt(2)
   EXPECT_TRUE(within_distance_of_segment(off, c, d, ulp));
   EXPECT_FALSE(within_distance_of_segment(off, c, d, ulp / 2));
+}
+
+TEST(SegmentPoint, RoundToSideKeepsPointsOnTheLineAndMovesTheOthersOut) {
+  // At an offset of 1e6 the point a + t (b - a) of a slanted segment is
+  // rounded; moved to the right (-1) or left (+1) side, it stays within
+  // delta of the line and inside the segment's slab.
+  const Point a{1e6 + 0.1, 1e6 + 0.2}, b{1e6 + 0.7, 1e6 + 0.3};
+  const double delta = 2 * largest_ulp(a, b);
+  int moved = 0;
+  for (int k = 1; k < 200; ++k) {
+    const double t = k / 200.0;
+    const Point p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    for (int side : {-1, 1}) {
+      const Point q = round_to_side(p, a, b, side, delta);
+      const int o = orient2d(a, b, q);
+      EXPECT_TRUE(o == 0 || o == side) << k << " " << side;
+      EXPECT_TRUE(within_distance_of_segment(q, a, b, delta)) << k;
+      if (!(q == p)) ++moved;
+    }
+  }
+  EXPECT_GT(moved, 0);  // some rounded points were on the wrong side
+  // A point exactly on the line stays.
+  EXPECT_EQ(round_to_side({0.5, 0.5}, {0, 0}, {1, 1}, -1, 1e-15), (Point{0.5, 0.5}));
 }
 
 }  // namespace

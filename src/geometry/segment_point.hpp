@@ -11,9 +11,10 @@
 // boundary tolerance (check/checker.cpp) applies to it.
 #pragma once
 
+#include <cmath>
 #include <nicemesh/nicemesh.hpp>
 
-#include <cmath>
+#include "geometry/predicates.hpp"
 
 namespace nicemesh::geometry {
 
@@ -60,6 +61,43 @@ inline SegmentPoint point_on_segment(const Point& a, const Point& b, double t_wa
   }
   const double t = t_wanted;
   return {{a.x + t * dx, a.y + t * dy}, t, false};
+}
+
+// p (a rounded point on or next to the line a b) itself if it lies on that
+// line or strictly on the `side` of it (+1 left of a -> b, -1 right),
+// else the nearest double within 3 ulps of p in each coordinate that does
+// and lies within `delta` of the line, strictly between the perpendiculars
+// at a and b (exact tests). p if there is none.
+//
+// For the legs of an acute vertex v: a leg point on or outside its leg's
+// line turns the ray from v outward, so the angle at v is not below the
+// input angle (G3 asks for min(c, input angle) there; a point rounded into
+// the domain takes about ulp / |v p| radians off it, over 1e-7 degrees at
+// an offset of 1e6 with legs of 1e-3).
+inline Point round_to_side(const Point& p, const Point& a, const Point& b, int side, double delta) {
+  auto qualifies = [&](const Point& q) {
+    const int o = orient2d(a, b, q);
+    return o == 0 || o == side;
+  };
+  if (qualifies(p)) return p;
+  auto step = [](double v, int n) {
+    for (; n > 0; --n) v = std::nextafter(v, INFINITY);
+    for (; n < 0; ++n) v = std::nextafter(v, -INFINITY);
+    return v;
+  };
+  Point best = p;
+  int best_d = 1 << 30;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const int d = i * i + j * j;
+      if (d >= best_d) continue;
+      const Point q{step(p.x, i), step(p.y, j)};
+      if (qualifies(q) && within_distance_of_segment(q, a, b, delta)) {
+        best = q;
+        best_d = d;
+      }
+    }
+  return best;
 }
 
 }  // namespace nicemesh::geometry

@@ -63,6 +63,11 @@ std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_de
     cut.theta_deg = theta;
     cut.a = geometry::point_on_segment(p, prev, t_in, 1e-3 * t_in).p;
     cut.b = geometry::point_on_segment(p, next, t_out, 1e-3 * t_out).p;
+    // A rounded A or B goes on or just outside its edge (the domain is on
+    // the left of every ring edge), so that the angle at v is not below the
+    // input angle (geometry::round_to_side).
+    cut.a = geometry::round_to_side(cut.a, prev, p, -1, 2 * geometry::largest_ulp(prev, p));
+    cut.b = geometry::round_to_side(cut.b, p, next, -1, 2 * geometry::largest_ulp(p, next));
     cuts.push_back(cut);
   }
   return cuts;

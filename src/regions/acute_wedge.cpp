@@ -255,6 +255,16 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
       near_world.assign(n, Point{});
       near_world[0] = on_left.p;
       near_world[n - 1] = on_right.p;
+      if (n == 2) {
+        // The apex triangle's base: leg points on or outside their legs, so
+        // that its angle at v is not below the input angle.
+        near_world[0] =
+            geometry::round_to_side(on_left.p, v, left_end, -geometry::orient2d(v, left_end, right_end),
+                                    2 * geometry::largest_ulp(v, left_end));
+        near_world[1] =
+            geometry::round_to_side(on_right.p, v, right_end, -geometry::orient2d(v, right_end, left_end),
+                                    2 * geometry::largest_ulp(v, right_end));
+      }
       for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = frame.to_world(plan.near[k], y_near);
       strip.clear();
       for (std::size_t k = 0; k < n; ++k) strip.push_back({far_world[k + 1], far_world[k], near_world[k]});
