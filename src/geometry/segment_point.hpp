@@ -63,6 +63,13 @@ inline SegmentPoint point_on_segment(const Point& a, const Point& b, double t_wa
   return {{a.x + t * dx, a.y + t * dy}, t, false};
 }
 
+// The double n steps of one ulp above v (below for n < 0).
+inline double ulps_away(double v, int n) {
+  for (; n > 0; --n) v = std::nextafter(v, INFINITY);
+  for (; n < 0; ++n) v = std::nextafter(v, -INFINITY);
+  return v;
+}
+
 // p (a rounded point on or next to the line a b) itself if it lies on that
 // line or strictly on the `side` of it (+1 left of a -> b, -1 right),
 // else the nearest double within 3 ulps of p in each coordinate that does
@@ -80,18 +87,13 @@ inline Point round_to_side(const Point& p, const Point& a, const Point& b, int s
     return o == 0 || o == side;
   };
   if (qualifies(p)) return p;
-  auto step = [](double v, int n) {
-    for (; n > 0; --n) v = std::nextafter(v, INFINITY);
-    for (; n < 0; ++n) v = std::nextafter(v, -INFINITY);
-    return v;
-  };
   Point best = p;
   int best_d = 1 << 30;
   for (int i = -3; i <= 3; ++i)
     for (int j = -3; j <= 3; ++j) {
       const int d = i * i + j * j;
       if (d >= best_d) continue;
-      const Point q{step(p.x, i), step(p.y, j)};
+      const Point q{ulps_away(p.x, i), ulps_away(p.y, j)};
       if (qualifies(q) && within_distance_of_segment(q, a, b, delta)) {
         best = q;
         best_d = d;

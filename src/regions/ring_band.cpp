@@ -1368,11 +1368,6 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
   std::stable_sort(offsets.begin(), offsets.end(), [](const auto& a, const auto& b) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
-  auto step = [](double v, int n) {
-    for (; n > 0; --n) v = std::nextafter(v, std::numeric_limits<double>::infinity());
-    for (; n < 0; ++n) v = std::nextafter(v, -std::numeric_limits<double>::infinity());
-    return v;
-  };
   auto try_move = [&](const Point& p) {
     const auto e = edge_of.find(key_of(p));
     if (e == edge_of.end()) return false;
@@ -1382,7 +1377,7 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
     const double delta = 2 * geometry::largest_ulp(a, b);
     const std::vector<std::uint32_t> tris = triangles_at[key_of(p)];
     for (const auto& [i, j] : offsets) {
-      const Point q{step(p.x, i), step(p.y, j)};
+      const Point q{geometry::ulps_away(p.x, i), geometry::ulps_away(p.y, j)};
       if (triangles_at.count(key_of(q)) || (!free && !geometry::within_distance_of_segment(q, a, b, delta)))
         continue;
       bool ok = true;
