@@ -36,7 +36,19 @@ namespace {
 // price is the crawl: square_with_crack.txt has 1,790 triangles with the
 // old rule, 10,208 with 60, 15,891 with 120 and 27,192 with 250; the
 // median shared-data file with slanted edges 40 % more with 60 or 120.
-constexpr int kToothGenerations = 120;
+// Where the limit stops a crawl, the band is left with a pocket beside the
+// last finer column (a band leaf of twice its size whose corner nearly
+// touches the ring), and that is where most no-band refusals are (slit
+// 7008 and comb 5007 of the long runs: with more generations the failure
+// moves along the edge to the new end of the crawl, or the crawl reaches
+// the edge's end and the domain meshes). 120 -> 250 generations (the
+// tooth_generation_ byte allows 254): 140 of every family (seed 7000) 135
+// -> 137, the census 611 with the same row minima, the 52 shared files
+// still mesh, 3 % more triangles on them (geometric mean; square_with_
+// crack.txt 34,858 -> 62,696, polygon_test_02.dat 8,280 -> 20,323,
+// issue35.json 294,130 -> 310,729, the others within 2 %).
+constexpr int kToothGenerations = 250;
+static_assert(kToothGenerations < 255, "tooth_generation_ stores 1 + a generation below the limit in a byte");
 // Classification rounds (each splits something and classifies again)
 // before giving up. The tooth rule refines one generation per round, so a
 // crawl of 120 generations along a thin part takes several hundred rounds

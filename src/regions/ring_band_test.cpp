@@ -13,6 +13,8 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "gen/general_gen.hpp"
+#include "geometry/triangle_quality.hpp"
 #include "regions/acute_cut.hpp"
 #include "regions/classify.hpp"
 #include "support/mesh_verdict.hpp"
@@ -113,22 +115,46 @@ void expect_nice_mesh(const Domain& d) {
   EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
 }
 
-// In polygon_test_02.dat the staircase meets a wall of two small cell
-// sides beside a coarse band cell; the band behind the wall's lower side
-// has no point a non-obtuse triangle on it could use. Without the square
-// step the program finds no band; with it the band is found and verified
-// (ring_band verifies every band it returns). (The crack's mouth below was
-// such a place until the teeth that the ring crosses, and the letter A
-// until the tooth rule covered the axis-parallel edges of slanted rings;
-// of the 52 shared-data files that mesh, this one alone needs the step.)
-TEST(RingBandSquareStep, PolygonTest02NeedsIt) {
-  const Domain d = poly2tri_polygon_test_02();
+// The smallest angle of the bands and wedges, as bands_and_wedges builds
+// them with the given options.
+double smallest_band_angle(const Domain& d, RingBandOptions options) {
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary input(vd);
+  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);
+  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
+  const detail::Boundary boundary(reduced.domain);
+  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
+  tree.refine();
+  const Classification cls = classify(tree, ClassifyOptions{});
+  options.cut_segments = reduced.cut_segment;
+  double smallest = 180;
+  for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
+    for (const auto& t : ring_band(tree, r, cls.stairs[r], options).triangles)
+      smallest = std::min(smallest, geometry::min_angle_deg(t[0], t[1], t[2]));
+  return smallest;
+}
+
+// In the generated spiral 7005 (smallest input angle 74 degrees) the
+// staircase meets a wall of two small cell sides beside a coarse band
+// cell; the band behind the wall's lower side has no point a good
+// triangle on it could use. Without the square step the best band has an
+// angle of 15.3 degrees; with it, 20 or more, and the whole mesh passes.
+// (poly2tri's polygon_test_02.dat needed the step until the tooth rule's
+// limit went from 120 to 250 generations, the crack's mouth below until
+// the teeth that the ring crosses, the letter A until the tooth rule
+// covered the axis-parallel edges of slanted rings.)
+TEST(RingBandSquareStep, Spiral7005NeedsIt) {
+  const Domain d =
+      testgen::general::generate_general(testgen::general::Family::spiral, 7005, testgen::Transform::none)
+          .domain();
   RingBandOptions without;
   without.square_steps = false;
-  EXPECT_THROW(bands_and_wedges(d, without), MeshingError);
-  EXPECT_NO_THROW(bands_and_wedges(d, RingBandOptions{}));
+  EXPECT_LT(smallest_band_angle(d, without), 20.0);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 20.0);
   expect_nice_mesh(d);
 }
+
+TEST(RingBandSquareStep, PolygonTest02Meshes) { expect_nice_mesh(poly2tri_polygon_test_02()); }
 
 TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
 
