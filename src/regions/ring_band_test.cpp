@@ -83,7 +83,8 @@ Domain cgshop_simple_polygon_60() {
 
 // The pipeline's stages as nicemesh::mesh runs them up to the acute wedges,
 // with the given band options; throws what the first failing stage throws.
-void bands_and_wedges(const Domain& d, RingBandOptions options) {
+// Returns the bands.
+std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options) {
   const detail::ValidDomain vd = detail::validate(d);
   const detail::Boundary input(vd);
   const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);  // api.cpp's kCutAcuteBelow
@@ -97,6 +98,7 @@ void bands_and_wedges(const Domain& d, RingBandOptions options) {
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
     bands.push_back(ring_band(tree, r, cls.stairs[r], options));
   mesh_acute_cuts(reduced, boundary, cuts, bands);
+  return bands;
 }
 
 // The whole mesh passes the checker with the guarantees: every angle at
@@ -115,21 +117,11 @@ void expect_nice_mesh(const Domain& d) {
   EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
 }
 
-// The smallest angle of the bands and wedges, as bands_and_wedges builds
-// them with the given options.
-double smallest_band_angle(const Domain& d, RingBandOptions options) {
-  const detail::ValidDomain vd = detail::validate(d);
-  const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);
-  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
-  const detail::Boundary boundary(reduced.domain);
-  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
-  tree.refine();
-  const Classification cls = classify(tree, ClassifyOptions{});
-  options.cut_segments = reduced.cut_segment;
+// The smallest angle of the bands that bands_and_wedges builds.
+double smallest_band_angle(const Domain& d, const RingBandOptions& options) {
   double smallest = 180;
-  for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    for (const auto& t : ring_band(tree, r, cls.stairs[r], options).triangles)
+  for (const BandResult& band : bands_and_wedges(d, options))
+    for (const auto& t : band.triangles)
       smallest = std::min(smallest, geometry::min_angle_deg(t[0], t[1], t[2]));
   return smallest;
 }
