@@ -259,10 +259,10 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
         // The apex triangle's base: leg points on or outside their legs, so
         // that its angle at v is not below the input angle.
         near_world[0] =
-            geometry::round_to_side(on_left.p, v, left_end, -geometry::orient2d(v, left_end, right_end),
+            geometry::round_to_side(near_world[0], v, left_end, -geometry::orient2d(v, left_end, right_end),
                                     2 * geometry::largest_ulp(v, left_end));
         near_world[1] =
-            geometry::round_to_side(on_right.p, v, right_end, -geometry::orient2d(v, right_end, left_end),
+            geometry::round_to_side(near_world[1], v, right_end, -geometry::orient2d(v, right_end, left_end),
                                     2 * geometry::largest_ulp(v, right_end));
       }
       for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = frame.to_world(plan.near[k], y_near);

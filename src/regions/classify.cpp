@@ -51,8 +51,9 @@ constexpr int kToothGenerations = 250;
 static_assert(kToothGenerations < 255, "tooth_generation_ stores 1 + a generation below the limit in a byte");
 // Classification rounds (each splits something and classifies again)
 // before giving up. The tooth rule refines one generation per round, so a
-// crawl of 120 generations along a thin part takes several hundred rounds
-// (the census's 1-degree vertex needed more than 400).
+// crawl of kToothGenerations generations along a thin part takes several
+// hundred rounds (the census's 1-degree vertex needed more than 400 with
+// 120 generations).
 constexpr int kMaxRounds = 2000;
 
 using quadtree::CellKey;

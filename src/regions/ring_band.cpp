@@ -1368,18 +1368,20 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
   std::stable_sort(offsets.begin(), offsets.end(), [](const auto& a, const auto& b) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
-  auto try_move = [&](const Point& p) {
+  auto try_move = [&](const Point p) {  // a copy: the triangles' own corners change below
     const auto e = edge_of.find(key_of(p));
     if (e == edge_of.end()) return false;
-    const bool free = e->second == kFree;
-    const Point& a = b_.vertices[b_.edges[free ? 0 : e->second].a];
-    const Point& b = b_.vertices[b_.edges[free ? 0 : e->second].b];
-    const double delta = 2 * geometry::largest_ulp(a, b);
+    const std::uint32_t edge = e->second;
+    auto stays_on_edge = [&](const Point& q) {
+      if (edge == kFree) return true;
+      const Point& a = b_.vertices[b_.edges[edge].a];
+      const Point& b = b_.vertices[b_.edges[edge].b];
+      return geometry::within_distance_of_segment(q, a, b, 2 * geometry::largest_ulp(a, b));
+    };
     const std::vector<std::uint32_t> tris = triangles_at[key_of(p)];
     for (const auto& [i, j] : offsets) {
       const Point q{geometry::ulps_away(p.x, i), geometry::ulps_away(p.y, j)};
-      if (triangles_at.count(key_of(q)) || (!free && !geometry::within_distance_of_segment(q, a, b, delta)))
-        continue;
+      if (triangles_at.count(key_of(q)) || !stays_on_edge(q)) continue;
       bool ok = true;
       for (std::uint32_t t : tris) {
         std::array<Point, 3> moved = r.triangles[t];
@@ -1402,7 +1404,7 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
         if (s == p) s = q;
         if (t == p) t = q;
       }
-      edge_of[key_of(q)] = e->second;
+      edge_of[key_of(q)] = edge;
       edge_of.erase(key_of(p));
       triangles_at[key_of(q)] = tris;
       triangles_at.erase(key_of(p));
@@ -1410,24 +1412,30 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
     }
     return false;
   };
-  for (int pass = 0; pass < 4; ++pass) {
-    bool moved = false;
-    for (std::uint32_t t = 0; t < r.triangles.size(); ++t) {
-      if (nice(r.triangles[t])) continue;
-      for (int q = 0; q < 3 && !nice(r.triangles[t]); ++q) {
-        const Point p = r.triangles[t][static_cast<std::size_t>(q)];
-        moved = try_move(p) || moved;
-      }
+  // A move keeps every triangle at the point nice, so it never makes one
+  // obtuse and each move mends one: only the obtuse ones need another look.
+  std::vector<std::uint32_t> obtuse;
+  for (std::uint32_t t = 0; t < r.triangles.size(); ++t)
+    if (!nice(r.triangles[t])) obtuse.push_back(t);
+  for (int pass = 0; pass < 4 && !obtuse.empty(); ++pass) {
+    std::vector<std::uint32_t> still;
+    for (std::uint32_t t : obtuse) {
+      if (nice(r.triangles[t])) continue;  // mended by a move for another triangle
+      bool mended = false;
+      for (std::size_t q = 0; q < 3 && !mended; ++q) mended = try_move(r.triangles[t][q]);
+      if (!mended) still.push_back(t);
     }
-    if (!moved) break;
+    if (still.size() == obtuse.size()) break;  // nothing moved: a further pass would not either
+    obtuse.swap(still);
   }
-  for (const auto& t : r.triangles)
-    if (!nice(t))
-      throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
-                             " near " + format_point(t[0]) +
-                             " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
-                             "against the cells there)",
-                         t[0]);
+  if (!obtuse.empty()) {
+    const Point& at = r.triangles[obtuse.front()][0];
+    throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
+                           " near " + format_point(at) +
+                           " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
+                           "against the cells there)",
+                       at);
+  }
 }
 
 void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const {
