@@ -10,6 +10,7 @@
 #include <random>
 
 #include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
 
 namespace nicemesh::geometry {
 namespace {
@@ -153,6 +154,36 @@ TEST(SegmentPoint, RoundToSideKeepsPointsOnTheLineAndMovesTheOthersOut) {
   EXPECT_GT(moved, 0);  // some rounded points were on the wrong side
   // A point exactly on the line stays.
   EXPECT_EQ(round_to_side({0.5, 0.5}, {0, 0}, {1, 1}, -1, 1e-15), (Point{0.5, 0.5}));
+}
+
+// The band program scores triangles by min_angle_sin2 instead of
+// min_angle_deg: on triangles with no counted angle above 90 degrees the two
+// must agree (as angles) and so order triangles alike.
+TEST(TriangleQuality, MinAngleSin2IsTheSquaredSineOfTheSmallestAngle) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const Point a{u(rng), u(rng)}, b{u(rng), u(rng)}, c{u(rng), u(rng)};
+    for (int skip = -1; skip < 3; ++skip) {
+      const double x = geometry::angle_deg(a, b, c), y = geometry::angle_deg(b, c, a), z = 180 - x - y;
+      const double angles[3] = {x, y, z};
+      bool counted_obtuse = false;
+      for (int i = 0; i < 3; ++i) counted_obtuse = counted_obtuse || (i != skip && angles[i] > 90);
+      if (counted_obtuse) continue;
+      const double deg = geometry::min_angle_deg(a, b, c, skip);
+      const double from_sin2 = std::asin(std::sqrt(geometry::min_angle_sin2(a, b, c, skip))) * 180 / M_PI;
+      ASSERT_NEAR(from_sin2, deg, 1e-6) << "triangle " << t << " skip " << skip;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20000);
+  // A repeated point scores 0, not NaN.
+  EXPECT_EQ(geometry::min_angle_sin2({0, 0}, {0, 0}, {1, 0}), 0.0);
+  EXPECT_EQ(geometry::min_angle_sin2({0, 0}, {1, 0}, {0, 1}), 0.5);     // 45 degrees
+  EXPECT_EQ(geometry::min_angle_sin2({0, 0}, {1, 0}, {0, 1}, 1), 0.5);  // 45 at c
+  EXPECT_NEAR(geometry::min_angle_sin2({0, 0}, {2, 0}, {1, 1e-3}, 2), 1e-6,
+              1e-11);  // about 0.057 degrees at a and b
 }
 
 }  // namespace

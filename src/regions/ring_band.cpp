@@ -104,16 +104,20 @@ bool nice_up_to_rounding(const Point& a, const Point& b, const Point& c, double 
          corner(c, a, b, (movable & 4u) != 0);
 }
 
-// The program's score of a triangle: its smallest angle (the corner `skip`
-// left out), -1 if it is not counter-clockwise and non-obtuse (exact, within
-// the tolerance). A triangle whose smallest angle is at most `floor` cannot
-// raise a state the program already reached with `floor`, so it scores -1
-// before the exact tests, which cost most of the program's time; the
-// choices are the same as without the floor.
+// The program's score of a triangle: the squared sine of its smallest angle
+// (the corner `skip` left out; geometry::min_angle_sin2), -1 if it is not
+// counter-clockwise and non-obtuse (exact, within the tolerance). On the
+// angles of a non-obtuse triangle (0 to 90 degrees) the squared sine grows
+// with the angle, so the program's max-min choices are those of the angles
+// themselves, without the two atan2 calls a triangle that cost a sixth of
+// the band's time. A triangle whose score is at most `floor` cannot raise a
+// state the program already reached with `floor`, so it scores -1 before
+// the exact tests, which cost most of the program's time; the choices are
+// the same as without the floor.
 float triangle_score(const Point& a, const Point& b, const Point& c, int skip = -1, float floor = kUnreached,
                      double rounding = 0, unsigned movable = 0) {
   if (certainly_not_nice(a, b, c, rounding)) return kUnreached;
-  const auto score = static_cast<float>(geometry::min_angle_deg(a, b, c, skip));
+  const auto score = static_cast<float>(geometry::min_angle_sin2(a, b, c, skip));
   if (score <= floor) return kUnreached;
   if (movable != 0 && rounding > 0 ? !nice_up_to_rounding(a, b, c, rounding, movable)
                                    : !geometry::nice_triangle(a, b, c, kRightAngles))
@@ -134,7 +138,7 @@ class UpperStepFilter {
  public:
   UpperStepFilter(const Point& u, const Point& l, double reach, double rounding = 0)
       : u_(u), l_(l), reach_(reach) {
-    const double ul = std::hypot(l.x - u.x, l.y - u.y);
+    const double ul = std::sqrt((l.x - u.x) * (l.x - u.x) + (l.y - u.y) * (l.y - u.y));  // not hypot: slower
     // Plus twice triangle_score's rounding allowance (its longer leg is at
     // most reach + ul).
     margin_u_ = 1e-6 * ul * reach + 2 * rounding * (reach + ul);
