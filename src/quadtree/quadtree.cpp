@@ -14,13 +14,6 @@ inline std::uint32_t quadrant(std::uint64_t di, std::uint64_t dj) {
   return dj != 0 ? (di != 0 ? 2u : 3u) : (di != 0 ? 1u : 0u);
 }
 
-// Is k a key of a cell inside the root?
-inline bool in_root(const CellKey& k) {
-  if (k.level >= 63) return false;
-  const std::uint64_t n = std::uint64_t{1} << k.level;
-  return k.i < n && k.j < n;
-}
-
 }  // namespace
 
 Quadtree::Quadtree(Point lo, Point hi) {

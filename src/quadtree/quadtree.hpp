@@ -43,6 +43,14 @@ struct CellKeyHash {
   }
 };
 
+// Is k a key of a cell inside the root? (Keys one step outside it wrap
+// around to huge indices, which this rejects too.)
+inline bool in_root(const CellKey& k) {
+  if (k.level >= 63) return false;
+  const std::uint64_t n = std::uint64_t{1} << k.level;
+  return k.i < n && k.j < n;
+}
+
 // Sides of a cell, counter-clockwise from the bottom.
 enum Side : int { kBottom = 0, kRight = 1, kTop = 2, kLeft = 3 };
 

@@ -105,10 +105,25 @@ class Classifier {
   Classification run();
 
  private:
-  bool in_domain(std::uint32_t c) {
-    const CentreStatus s = ft_.centre_status(c);
-    return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
+  // The per-cell facts below depend on the cell and the boundary only, so
+  // they are computed once per cell and reused by every classification
+  // round (a crawl of tooth generations takes hundreds of rounds over the
+  // same leaves; on earcut's issue35.json these facts cost more than half
+  // of the meshing time when computed again each round).
+  static bool cached(std::vector<std::int8_t>& cache, std::uint32_t c, auto compute) {
+    if (cache[c] < 0) cache[c] = compute() ? 1 : 0;
+    return cache[c] != 0;
   }
+  bool in_domain(std::uint32_t c) {
+    return cached(in_domain_, c, [&] {
+      const CentreStatus s = ft_.centre_status(c);
+      return s == CentreStatus::inside || s == CentreStatus::on_boundary || ft_.distance_to_boundary(c) == 0;
+    });
+  }
+  // A band leaf that can be a tooth (see run): near an edge of a ring with
+  // slanted edges, with a child far enough from the boundary to be interior
+  // at its own size.
+  bool tooth_candidate(std::uint32_t c);
   void classify_leaves();
   // The tooth generation of a cell: that of its nearest split-tooth child
   // ancestor (itself included), so that cells a later balance split out of
@@ -129,7 +144,8 @@ class Classifier {
     ft_.refine();
     return true;
   }
-  int side_away_from_boundary(std::uint32_t c) const;
+  int side_away_from_boundary(std::uint32_t c);
+  int compute_side_away_from_boundary(std::uint32_t c) const;
   void stair_edges(std::vector<StairEdge>& out);
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
@@ -160,6 +176,9 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
+  // Per cell, -1 until computed: in_domain, tooth_candidate, and
+  // side_away_from_boundary (-2 until computed).
+  std::vector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
   std::vector<std::uint8_t> reflex_;
   std::vector<double> edge_alpha_;              // per boundary edge: its clearance in cell sides
   std::vector<bool> general_ring_;              // per ring: meshed by the general band program
@@ -168,9 +187,14 @@ class Classifier {
   std::vector<std::uint32_t> nb_;
 };
 
-int Classifier::side_away_from_boundary(std::uint32_t c) const {
+int Classifier::side_away_from_boundary(std::uint32_t c) {
   // The side of the cell opposite to the direction of the nearest boundary
   // point (by the dominant axis of that direction), or -1 if none is near.
+  if (away_side_[c] == -2) away_side_[c] = static_cast<std::int8_t>(compute_side_away_from_boundary(c));
+  return away_side_[c];
+}
+
+int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
   const auto& b = ft_.boundary();
   const Point o = qt_.centre(qt_.cells()[c].key);
   double best = std::numeric_limits<double>::infinity();
@@ -202,6 +226,9 @@ void Classifier::classify_leaves() {
   // A cell's raw classification depends on the cell and the boundary only;
   // the classification rounds (every split starts one) reuse it.
   raw_interior_.resize(qt_.cells().size(), -1);
+  in_domain_.resize(qt_.cells().size(), -1);
+  tooth_candidate_.resize(qt_.cells().size(), -1);
+  away_side_.resize(qt_.cells().size(), -2);
   for (std::uint32_t c : leaves_) {
     if (raw_interior_[c] >= 0) {
       interior_[c] = static_cast<std::uint8_t>(raw_interior_[c]);
@@ -413,6 +440,33 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
   return !demoted && to_split.empty();
 }
 
+bool Classifier::tooth_candidate(std::uint32_t c) {
+  return cached(tooth_candidate_, c, [&] {
+    const auto& bd = ft_.boundary();
+    const auto near = ft_.edges_near(c);
+    if (std::none_of(near.begin(), near.end(),
+                     [&](std::uint32_t e) { return general_ring_[bd.edges[e].ring]; }))
+      return false;
+    const double g = qt_.size(qt_.cells()[c].key);
+    // A leaf that the ring crosses (distance 0) counts too: there the
+    // staircase stays a whole coarse cell away from the ring beside the
+    // finer interior, and the band has a pocket a cell deep (the census's
+    // 2:1 rows had angles of 20 to 21 degrees there, 26 to 28 with it).
+    const bool crossed = ft_.distance_to_boundary(c) <= 0;
+    // Only where splitting helps: some child is far enough from the
+    // boundary to be interior at its own size (and, in a crossed leaf, has
+    // its centre inside the domain).
+    const Point lo = qt_.lower_left(qt_.cells()[c].key);
+    for (int q = 0; q < 4; ++q) {
+      const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
+      if (clear_of_edges(near, clo, g / 2) &&
+          (!crossed || ft_.point_status({clo.x + g / 4, clo.y + g / 4}, c) == CentreStatus::inside))
+        return true;
+    }
+    return false;
+  });
+}
+
 Classification Classifier::run() {
   const auto& boundary = ft_.boundary();
   for (int round = 0; round < kMaxRounds; ++round) {
@@ -460,31 +514,8 @@ Classification Classifier::run() {
     // leaves there keeps those counts but loses a census case.
     {
       std::vector<std::pair<std::uint32_t, int>> teeth;  // cell, generation of its trigger
-      const auto& bd = ft_.boundary();
       for (std::uint32_t c : leaves_) {
-        if (interior_[c] || !in_domain(c)) continue;
-        const auto near = ft_.edges_near(c);
-        if (std::none_of(near.begin(), near.end(),
-                         [&](std::uint32_t e) { return general_ring_[bd.edges[e].ring]; }))
-          continue;
-        const double g = qt_.size(qt_.cells()[c].key);
-        // A leaf that the ring crosses (distance 0) counts too: there the
-        // staircase stays a whole coarse cell away from the ring beside the
-        // finer interior, and the band has a pocket a cell deep (the census's
-        // 2:1 rows had angles of 20 to 21 degrees there, 26 to 28 with it).
-        const bool crossed = ft_.distance_to_boundary(c) <= 0;
-        // Only where splitting helps: some child is far enough from the
-        // boundary to be interior at its own size (and, in a crossed leaf,
-        // has its centre inside the domain).
-        const Point lo = qt_.lower_left(qt_.cells()[c].key);
-        bool child_interior = false;
-        for (int q = 0; q < 4 && !child_interior; ++q) {
-          const Point clo{lo.x + (q & 1) * g / 2, lo.y + (q >> 1) * g / 2};
-          if (clear_of_edges(near, clo, g / 2) &&
-              (!crossed || ft_.point_status({clo.x + g / 4, clo.y + g / 4}, c) == CentreStatus::inside))
-            child_interior = true;
-        }
-        if (!child_interior) continue;
+        if (interior_[c] || !in_domain(c) || !tooth_candidate(c)) continue;
         const std::uint32_t level = qt_.cells()[c].key.level;
         int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
         auto finer_interior = [&](std::uint32_t nbr) {
@@ -502,9 +533,14 @@ Classification Classifier::run() {
         // degrees; tests/smooth_rings_test.cpp). Balance is strong (across
         // corners too), so a leaf beyond a corner is at least g/2 and the
         // one holding the point g/8 past the corner touches it.
-        for (int q = 0; q < 4; ++q)
-          finer_interior(ft_.leaf_containing(
-              {lo.x + ((q & 1) != 0 ? g + g / 8 : -g / 8), lo.y + ((q >> 1) != 0 ? g + g / 8 : -g / 8)}));
+        // (That point is the lower-left corner of a cell three levels
+        // down, found from c rather than from the root.)
+        const CellKey& kc = qt_.cells()[c].key;
+        for (int q = 0; q < 4; ++q) {
+          const CellKey corner{(q & 1) != 0 ? 8 * kc.i + 9 : 8 * kc.i - 1,
+                               (q >> 1) != 0 ? 8 * kc.j + 9 : 8 * kc.j - 1, kc.level + 3};
+          if (quadtree::in_root(corner)) finer_interior(qt_.leaf_at_corner(c, corner));
+        }
         if (trigger < kToothGenerations) teeth.push_back({c, trigger});
       }
       std::vector<std::uint32_t> cells;
