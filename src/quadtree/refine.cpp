@@ -219,12 +219,36 @@ std::uint32_t FeatureTree::leaf_containing(const Point& p) const {
   return c;
 }
 
+bool FeatureTree::block_unchanged(const DoneBlock& d) const {
+  const auto& cells = tree.cells();
+  if (d.cells_then == 0) return false;
+  // Scanning the newer cells pays while they are few (a classification
+  // round splits a few teeth); past that, the block is looked at again.
+  // Regions stage of earcut's issue35.json: 3.6 s looking at every block,
+  // 2.3 s with this limit, 2.5 s with 256, 3.0 s with 4096.
+  constexpr std::size_t kMaxScan = 1024;
+  if (cells.size() - d.cells_then > kMaxScan) return false;
+  // Cells after the root come in fours (the children of one split, made
+  // together: indices 4m + 1 to 4m + 4), so the split cells' boxes are the
+  // ones to test, one per four new cells.
+  for (std::size_t c = d.cells_then; c < cells.size(); c += 4) {
+    const CellKey& k = cells[c].key;
+    const CellKey parent{k.i >> 1, k.j >> 1, k.level - 1};
+    const Point lo = tree.lower_left(parent);
+    const double g = tree.size(parent);
+    if (lo.x < d.hi.x && lo.x + g > d.lo.x && lo.y < d.hi.y && lo.y + g > d.lo.y) return false;
+  }
+  return true;
+}
+
 bool FeatureTree::refine_vertex_blocks(bool backwards) {
   bool changed = false;
   const int b = options_.vertex_block;
   const auto n = static_cast<std::uint32_t>(boundary_.vertices.size());
+  done_blocks_.resize(n);
   for (std::uint32_t q = 0; q < n; ++q) {
     const std::uint32_t v = backwards ? n - 1 - q : q;
+    if (block_unchanged(done_blocks_[v])) continue;
     for (;;) {
       const std::uint32_t leaf = leaf_containing(boundary_.vertices[v]);
       const CellKey k = tree.cells()[leaf].key;
@@ -235,7 +259,7 @@ bool FeatureTree::refine_vertex_blocks(bool backwards) {
           const std::int64_t n = std::int64_t{1} << k.level;
           if (i < 0 || j < 0 || i >= n || j >= n) continue;
           const CellKey q{static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j), k.level};
-          if (tree.find_containing(q) < 0) finer = true;
+          if (tree.find_containing_from(leaf, q) < 0) finer = true;
         }
       if (finer) {
         tree.split(leaf);
@@ -246,6 +270,11 @@ bool FeatureTree::refine_vertex_blocks(bool backwards) {
       tree.refine_region(k.level, static_cast<std::int64_t>(k.i) - b, static_cast<std::int64_t>(k.j) - b,
                          static_cast<std::int64_t>(k.i) + b, static_cast<std::int64_t>(k.j) + b, &created);
       if (!created.empty()) changed = true;
+      const Point lo = tree.lower_left(k);
+      const double g = tree.size(k);
+      done_blocks_[v] = {static_cast<std::uint32_t>(tree.cells().size()),
+                         {lo.x - b * g, lo.y - b * g},
+                         {lo.x + (b + 1) * g, lo.y + (b + 1) * g}};
       break;
     }
   }

@@ -110,6 +110,18 @@ class FeatureTree {
   };
   std::vector<AcuteTip> acute_tips_;
   std::uint32_t refined_upto_ = 0;
+  // Per vertex: its vertex block as last completed (the box of the block's
+  // cells) and the number of cells then. Cells are only ever split, and a
+  // split inside the box makes cells with later indices that overlap it;
+  // while none does, the block is still complete and refine_vertex_blocks
+  // would leave it as it is, so it skips the vertex (the classification
+  // rounds call refine hundreds of times).
+  struct DoneBlock {
+    std::uint32_t cells_then = 0;  // 0: not completed yet
+    Point lo, hi;
+  };
+  std::vector<DoneBlock> done_blocks_;
+  bool block_unchanged(const DoneBlock& d) const;
 };
 
 }  // namespace nicemesh::quadtree
