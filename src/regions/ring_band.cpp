@@ -1521,15 +1521,27 @@ BandResult RingBand::run() {
   // `best` gets the same value and back pointer with or without the bar,
   // see solve), so that second full solve is skipped.
   bool back_of_best = false;
-  for (std::int64_t x0 : starts) {
-    const bool first = x0 == starts.front();
-    const float s = solve(x0, first, best);
-    if (s > best) {
-      best = s;
-      best_x = x0;
-      back_of_best = first;
+  // The same holds for a first bar: the starts look only for bands with
+  // every score above opt_.first_bar_deg, and again with no bar if none
+  // has one. Either way the band is the best one, as without the bar.
+  const float first_bar =
+      opt_.first_bar_deg > 0
+          ? static_cast<float>(std::pow(std::sin(opt_.first_bar_deg * (3.14159265358979323846 / 180)), 2))
+          : kUnreached;
+  for (const float bar : {first_bar, kUnreached}) {
+    best = bar;
+    for (std::int64_t x0 : starts) {
+      const bool first = x0 == starts.front();
+      const float s = solve(x0, first, best);
+      if (s > best) {
+        best = s;
+        best_x = x0;
+        back_of_best = first;
+      }
     }
+    if (best_x >= 0 || bar == kUnreached) break;
   }
+  if (best_x < 0) best = kUnreached;
   if (best < 0) {
     // Name the place where the program got stuck: the last node the
     // nearest start reached, and the staircase vertex after it.

@@ -63,6 +63,11 @@ struct RingBandOptions {
   double fan_acute_above = 40.0;
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
+  // The program first looks only for bands whose smallest angle (the
+  // score) is above this many degrees, and again with no bar if there is
+  // none: the band is the same either way, and the bar spares the states
+  // that only worse triangles reach (ring_band.cpp, run). 0: no first bar.
+  double first_bar_deg = 25.0;
   // Square steps (ring_band.cpp, add_square_step): the fan that takes the
   // band past a wall beside a coarse band cell. Off only to measure them.
   bool square_steps = true;
