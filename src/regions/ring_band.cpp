@@ -1199,6 +1199,16 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   // passes it. Later starts (with a high bar) mostly die within a few
   // nodes; their solves end there instead of scanning the whole ring.
   std::size_t frontier = 0;  // at most last: lower moves go to nodes of the ring
+  // The smallest step in phi (degrees) whose fan triangle can score above
+  // the bar: its angle at the vertex is the step (within kPhiMargin, the
+  // rounding of phi and of the ring points), and a score is the squared
+  // sine of the smallest angle.
+  constexpr float kPhiMargin = 1.0f;
+  const float min_fan_step =
+      bar > 0
+          ? static_cast<float>(std::asin(std::sqrt(std::min(1.0f, bar))) * (180 / 3.14159265358979323846)) -
+                kPhiMargin
+          : 0.0f;
   for (std::size_t k = 0; k <= frontier; ++k) {
     if (hi_[k] < lo_[k]) continue;
     const auto node = static_cast<std::uint32_t>(k);
@@ -1208,7 +1218,8 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       // Upper steps within this node: up to the next mandatory point, or
       // beyond it over a cuttable vertex (both visits of a fanned one) or in
       // a cap step.
-      std::int64_t limit = next_mandatory(x);
+      const std::int64_t next_vertex = next_mandatory(x);
+      std::int64_t limit = next_vertex;
       const UpperPoint &ux = up(x), &ul = up(limit);
       const bool over_cut = ul.cuttable && ux.fan < 0;
       const bool cap_in = ux.fan < 0 && ul.vertex >= 0 && up(limit + 1).fan == ul.vertex;
@@ -1217,18 +1228,28 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       // edge for a cap in, to the outgoing edge for a cap out): beyond 90
       // degrees (with a margin for the rounded phi) it is obtuse, and so
       // for every later ring point, as they come in increasing phi.
-      constexpr float kPhiMargin = 1.0f;
       if (over_cut || cap_in || (cap_out && ux.theta - ux.phi <= 90 + kPhiMargin))
         limit = next_mandatory(limit);
       if (over_cut && up(limit).vertex == ul.vertex) limit = next_mandatory(limit);  // both visits
       limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
-      const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g, rounding_);
+      const double reach = opt_.max_reach * lower_[k].g;
+      const UpperStepFilter filter(ux.p, lower_[k].p, reach, rounding_);
       for (std::int64_t y = x + 1; y <= limit; ++y) {
         const UpperPoint& uy = up(y);
         if (fan_from && uy.fan >= 0 && uy.phi - phi_from > 90 + kPhiMargin) {
           y = next_mandatory(y) - 1;  // on to the vertex's second visit
+          continue;
+        }
+        // Below the bar the fan triangle's angle at the vertex (the step in
+        // phi) scores too low.
+        if (fan_from && uy.fan >= 0 && uy.phi - phi_from < min_fan_step) continue;
+        // Before the next vertex, edge points follow x along one edge (x
+        // itself on it or at its start), farther and farther from x: past
+        // the reach, so is every later one up to that vertex.
+        if (y < next_vertex && ux.fan < 0 && uy.fan < 0 && farther_than(ux.p, uy.p, reach)) {
+          y = next_vertex - 1;
           continue;
         }
         const std::int64_t iy = at(k, y);
