@@ -98,6 +98,11 @@ class Quadtree {
   // Leaves, by index; indices of split cells are reused by nobody (they are
   // marked !leaf). Use leaves() for a compact list after building.
   const std::vector<Cell>& cells() const { return cells_; }
+  // Room for this many cells without moving the arrays (a hint).
+  void reserve(std::size_t cells) {
+    cells_.reserve(cells);
+    parent_.reserve(cells);
+  }
   std::vector<std::uint32_t> leaves() const;
   bool is_leaf(std::uint32_t c) const { return cells_[c].leaf; }
   // Parent cell index, -1 for the root.

@@ -33,6 +33,34 @@ FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& 
                       0.25 * std::min(std::hypot(u.x - p.x, u.y - p.y), std::hypot(w.x - p.x, w.y - p.y))};
   }
   tree.on_split = [this](std::uint32_t p, const std::array<std::uint32_t, 4>& kids) { on_split(p, kids); };
+  reserve_for_max_cell();
+}
+
+void FeatureTree::reserve_for_max_cell() {
+  // With a size bound the interior is a grid of cells no larger than
+  // max_cell: about area / g^2 leaves, 4/3 as many cells, for the largest
+  // cell side g <= max_cell. Room for them up front spares the copies and
+  // fresh pages of the arrays growing by doubling (on disk5000 at 6 million
+  // triangles the quadtree stage spent a third of its time there).
+  // Reserved room that is never used costs address space only.
+  if (!std::isfinite(options_.max_cell) || options_.max_cell <= 0) return;
+  double twice_area = 0;  // outer rings counter-clockwise, holes clockwise
+  for (const auto& e : boundary_.edges) {
+    const Point& a = boundary_.vertices[e.a];
+    const Point& b = boundary_.vertices[e.b];
+    twice_area += a.x * b.y - a.y * b.x;
+  }
+  std::uint32_t level = 0;
+  while (level < tree.max_level() && tree.cell_size(level) > options_.max_cell) ++level;
+  const double g = tree.cell_size(level);
+  const double cells = std::fabs(twice_area) / 2 / (g * g) * (4.0 / 3.0) * 1.1;
+  constexpr double kMaxReserve = 1 << 28;  // 268 million cells: beyond that, let the arrays grow
+  if (cells > 1024 && cells < kMaxReserve) {
+    const auto n = static_cast<std::size_t>(cells);
+    tree.reserve(n);
+    features_.reserve(n);
+    status_.reserve(n);
+  }
 }
 
 void FeatureTree::on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids) {

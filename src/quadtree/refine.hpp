@@ -87,6 +87,7 @@ class FeatureTree {
     return {p.x + g + r, p.y + g + r};
   }
   bool refine_vertex_blocks(bool backwards);
+  void reserve_for_max_cell();
 
   const detail::Boundary& boundary_;
   RefineOptions options_;
