@@ -183,12 +183,13 @@ struct LowerNode {
 // besides the one on the upper point (ears, split ears, tents).
 struct LowerMove {
   std::uint32_t to;
-  float extra = kStartScore;  // smallest angle of the fixed triangles
+  float extra = kStartScore;  // smallest score of the fixed triangles
   std::array<std::array<Point, 3>, 3> fixed{};
   int fixed_count = 0;
   std::int32_t notch = -1;      // the staircase corner cut off (still on the band boundary)
   std::int32_t notch_end = -1;  // a pocket: staircase vertices notch..notch_end stay on the boundary
   std::int32_t fill = -1;       // a pocket: index of its fill triangles in RingBand::fills_
+  std::int16_t incoming = -1;   // its index in RingBand::incoming_[to]
 };
 
 LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
@@ -209,14 +210,17 @@ struct EdgeCandidate {
 };
 
 // How the program reached a state (k, x): by an upper step from upper point
-// `from` of node k (move < 0), or by lower move `move` of node `from` at the
-// same upper point x (lower moves keep x). 8 bytes: the table has a state
-// per node and upper point of its window (37 million on the outer ring of
-// the disk5000 benchmark), and it is left uninitialised (see solve).
+// x - dx of node k (move < 0; an upper step spans at most 400 points), or
+// by the lower move RingBand::incoming_[k][move] at the same upper point x
+// (lower moves keep x). 4 bytes: the table has a state per node and upper
+// point of its window (37 million on the outer ring of the disk5000
+// benchmark), and it is left uninitialised (see solve); each byte of it is
+// a fresh page to fault in.
 struct Back {
-  std::int32_t from;
   std::int16_t move;
+  std::uint16_t dx;
 };
+constexpr std::int64_t kMaxUpperStep = 400;  // points an upper step may span (solve)
 
 class RingBand {
  public:
@@ -347,6 +351,8 @@ class RingBand {
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
   std::vector<LowerNode> lower_;
   std::vector<std::vector<LowerMove>> lower_moves_;
+  // Per node: the lower moves into it, as (node, index in lower_moves_).
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint16_t>>> incoming_;
   std::vector<std::vector<std::array<Point, 3>>> fills_;
   std::vector<SquareStep> square_steps_;
   std::vector<std::size_t> next_turn_;  // see find_turns
@@ -861,6 +867,17 @@ void RingBand::build_lower() {
         reflex_near_[k].push_back(v);
     }
   }
+  incoming_.assign(lower_.size(), {});
+  for (std::size_t k = 0; k < lower_.size(); ++k)
+    for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
+      LowerMove& mv = lower_moves_[k][mi];
+      auto& in = incoming_[mv.to];
+      if (in.size() >= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()) ||
+          mi > std::numeric_limits<std::uint16_t>::max())
+        throw MeshingError("internal: too many lower moves at a staircase point of the band", lower_[k].p);
+      mv.incoming = static_cast<std::int16_t>(in.size());
+      in.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint16_t>(mi)});
+    }
 }
 
 // A square step: from staircase vertex i the staircase runs a distance a to
@@ -1231,7 +1248,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       if (over_cut || cap_in || (cap_out && ux.theta - ux.phi <= 90 + kPhiMargin))
         limit = next_mandatory(limit);
       if (over_cut && up(limit).vertex == ul.vertex) limit = next_mandatory(limit);  // both visits
-      limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? 400 : 64), limit});
+      limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? kMaxUpperStep : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
       const double reach = opt_.max_reach * lower_[k].g;
@@ -1258,7 +1275,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
         const float s = std::min(v, upper_step(node, x, y, nullptr, std::max(cur, bar)));
         if (s > cur) {
           value_[static_cast<std::size_t>(iy)] = s;
-          if (keep_back) back_[static_cast<std::size_t>(iy)] = {static_cast<std::int32_t>(x), -1};
+          if (keep_back) back_[static_cast<std::size_t>(iy)] = {-1, static_cast<std::uint16_t>(y - x)};
         }
       }
       if (k == last) continue;
@@ -1272,9 +1289,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
         if (s > cur) {
           value_[static_cast<std::size_t>(it)] = s;
           frontier = std::max<std::size_t>(frontier, mv.to);
-          if (keep_back)
-            back_[static_cast<std::size_t>(it)] = {static_cast<std::int32_t>(k),
-                                                   static_cast<std::int16_t>(mi)};
+          if (keep_back) back_[static_cast<std::size_t>(it)] = {mv.incoming, 0};
         }
       }
     }
@@ -1297,10 +1312,13 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     const Back bk = back_[static_cast<std::size_t>(at(k, x))];
     // The predecessor: the same node at a lower upper point, or an earlier
     // node at the same one, in its window (so the walk ends).
-    const std::size_t pk = bk.move < 0 ? k : static_cast<std::size_t>(bk.from);
-    const std::int64_t px = bk.move < 0 ? bk.from : x;
-    if (pk > k || (pk == k && px >= x) || px < lo_[pk] || px > hi_[pk] ||
-        (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= lower_moves_[pk].size()))
+    if (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= incoming_[k].size())
+      throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
+    const auto from = bk.move < 0 ? std::pair<std::uint32_t, std::uint16_t>{}
+                                  : incoming_[k][static_cast<std::size_t>(bk.move)];
+    const std::size_t pk = bk.move < 0 ? k : from.first;
+    const std::int64_t px = bk.move < 0 ? x - bk.dx : x;
+    if (pk > k || (pk == k && px >= x) || px < lo_[pk] || px > hi_[pk])
       throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
     if (bk.move < 0) {
       upper_step(static_cast<std::uint32_t>(pk), px, x, &r.triangles);
@@ -1309,7 +1327,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
       if (nm < x) used_x.push_back(nm);
       used_x.push_back(px);
     } else {
-      const LowerMove& mv = lower_moves_[pk][static_cast<std::size_t>(bk.move)];
+      const LowerMove& mv = lower_moves_[pk][from.second];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
       // The staircase vertices a fill leaves on the band boundary: those it
       // uses (a square step may pass over optional ones).
