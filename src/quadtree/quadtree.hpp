@@ -21,6 +21,8 @@
 #include <functional>
 #include <vector>
 
+#include "util/huge_pages.hpp"
+
 namespace nicemesh::quadtree {
 
 struct CellKey {
@@ -97,7 +99,8 @@ class Quadtree {
 
   // Leaves, by index; indices of split cells are reused by nobody (they are
   // marked !leaf). Use leaves() for a compact list after building.
-  const std::vector<Cell>& cells() const { return cells_; }
+  using Cells = std::vector<Cell, util::HugePageAllocator<Cell>>;
+  const Cells& cells() const { return cells_; }
   // Room for this many cells without moving the arrays (a hint).
   void reserve(std::size_t cells) {
     cells_.reserve(cells);
@@ -156,8 +159,8 @@ class Quadtree {
   double root_size_ = 1;
   std::uint32_t max_level_ = 0;
   std::vector<double> level_size_;
-  std::vector<Cell> cells_;
-  std::vector<std::uint32_t> parent_;
+  Cells cells_;
+  std::vector<std::uint32_t, util::HugePageAllocator<std::uint32_t>> parent_;
   std::uint32_t balanced_upto_ = 0;
   // Per cell: balance() has made the 8 neighbours of this (split) cell.
   std::vector<std::uint8_t> neighbourhood_done_;

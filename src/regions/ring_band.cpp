@@ -16,6 +16,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
 #include "geometry/triangle_quality.hpp"
+#include "util/huge_pages.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -359,9 +360,9 @@ class RingBand {
   std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
   std::vector<std::int64_t> lo_, hi_, base_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
-  std::vector<float> value_;
+  std::vector<float, util::HugePageAllocator<float>> value_;
   std::size_t written_end_ = 0;    // value_ past this index is kUnreached (see solve)
-  std::unique_ptr<Back[]> back_;   // per state; written with every value of a keep_back solve
+  util::UninitArray<Back> back_;   // per state; written with every value of a keep_back solve
   std::vector<double> stair_pos_;  // per original staircase index
   double grid_ = 0;
   // The program's rounding allowance (see nice_up_to_rounding), a length:
@@ -1203,7 +1204,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   // Every state a keep_back solve reaches gets its back pointer with its
   // value, and reconstruct follows only those: the table is not filled
   // (its pages are touched only where written).
-  if (keep_back) back_ = std::make_unique_for_overwrite<Back[]>(n_states);
+  if (keep_back) back_ = util::UninitArray<Back>(n_states);
   auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
     return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
   };
