@@ -46,15 +46,31 @@ namespace {
 // -> 137, the census 611 with the same row minima, the 52 shared files
 // still mesh, 3 % more triangles on them (geometric mean; square_with_
 // crack.txt 34,858 -> 62,696, polygon_test_02.dat 8,280 -> 20,323,
-// issue35.json 294,130 -> 310,729, the others within 2 %).
-constexpr int kToothGenerations = 250;
-static_assert(kToothGenerations < 255, "tooth_generation_ stores 1 + a generation below the limit in a byte");
+// issue35.json 294,130 -> 310,729, the others within 2 %). 250 -> 1,000
+// generations (a 16-bit tooth_generation_; affordable since the rounds
+// reuse the per-cell facts): of the 22 domains of the 1,000-run (seed
+// 5000) refused with 250, 17 mesh (the other 5: moderate 5034 and slit
+// 5109 fail at once, away from a crawl; spike 5007 and star_holes 5004
+// keep angles of 17.5 and 19.7 degrees; comb 5075 meshes with 4,000), 140
+// of every family (seed 7000) 137 -> 139, the census 611 with the same
+// row minima, the 52 shared files still mesh, two of them with more
+// triangles: square_with_crack.txt 62,696 -> 184,084 (its regions stage
+// 1.1 -> 4.2 s) and issue35.json 310,729 -> 339,805 (geometric mean over
+// the 52: +2.3 %). The whole 1,000-run: 978 -> 992 meshed (combs 5071
+// and 5088 and slit 5021 are lost: the crawl's end moves, and a pocket
+// with it). Of those 25 refused with 250 or 1,000, 14 mesh with 500, 17
+// with 1,000, 20 with 2,000 (slit 5136 lost); 4,000 generations make
+// 445,873 triangles of square_with_crack.txt in 44 s. The fix that the
+// chaos asks for is a band construction for the pocket itself.
+constexpr int kToothGenerations = 1000;
+static_assert(kToothGenerations < 65535,
+              "tooth_generation_ stores 1 + a generation below the limit in 16 bits");
 // Classification rounds (each splits something and classifies again)
 // before giving up. The tooth rule refines one generation per round, so a
 // crawl of kToothGenerations generations along a thin part takes several
 // hundred rounds (the census's 1-degree vertex needed more than 400 with
-// 120 generations).
-constexpr int kMaxRounds = 2000;
+// 120 generations); 2,000 -> 6,000 with 1,000 generations.
+constexpr int kMaxRounds = 6000;
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;
@@ -180,9 +196,9 @@ class Classifier {
   // side_away_from_boundary (-2 until computed).
   std::vector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
   std::vector<std::uint8_t> reflex_;
-  std::vector<double> edge_alpha_;              // per boundary edge: its clearance in cell sides
-  std::vector<bool> general_ring_;              // per ring: meshed by the general band program
-  std::vector<std::uint8_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
+  std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides
+  std::vector<bool> general_ring_;               // per ring: meshed by the general band program
+  std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
   std::vector<std::uint32_t> nb_;
 };
@@ -551,7 +567,7 @@ Classification Classifier::run() {
           for (int q = 0; q < 4; ++q) {
             const std::uint32_t ch = qt_.child(c, q);
             if (tooth_generation_.size() <= ch) tooth_generation_.resize(ch + 1, 0);
-            tooth_generation_[ch] = static_cast<std::uint8_t>(trigger + 1);
+            tooth_generation_[ch] = static_cast<std::uint16_t>(trigger + 1);
           }
         }
         continue;
