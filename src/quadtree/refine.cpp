@@ -41,7 +41,7 @@ void FeatureTree::reserve_for_max_cell() {
   // max_cell: about area / g^2 leaves, 4/3 as many cells, for the largest
   // cell side g <= max_cell. Room for them up front spares the copies and
   // fresh pages of the arrays growing by doubling (on disk5000 at 6 million
-  // triangles the quadtree stage spent a third of its time there).
+  // triangles this took the quadtree stage from 1.62 to 1.31 s).
   // Reserved room that is never used costs address space only.
   if (!std::isfinite(options_.max_cell) || options_.max_cell <= 0) return;
   double twice_area = 0;  // outer rings counter-clockwise, holes clockwise
