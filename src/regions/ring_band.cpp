@@ -1236,8 +1236,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       // Upper steps within this node: up to the next mandatory point, or
       // beyond it over a cuttable vertex (both visits of a fanned one) or in
       // a cap step.
-      const std::int64_t next_vertex = next_mandatory(x);
-      std::int64_t limit = next_vertex;
+      std::int64_t limit = next_mandatory(x);
       const UpperPoint &ux = up(x), &ul = up(limit);
       const bool over_cut = ul.cuttable && ux.fan < 0;
       const bool cap_in = ux.fan < 0 && ul.vertex >= 0 && up(limit + 1).fan == ul.vertex;
@@ -1252,23 +1251,17 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       limit = std::min({hi_[k], x + (ux.fan >= 0 || ux.vertex >= 0 || cap_in ? kMaxUpperStep : 64), limit});
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
-      const double reach = opt_.max_reach * lower_[k].g;
-      const UpperStepFilter filter(ux.p, lower_[k].p, reach, rounding_);
+      const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g, rounding_);
       for (std::int64_t y = x + 1; y <= limit; ++y) {
         const UpperPoint& uy = up(y);
-        if (fan_from && uy.fan >= 0 && uy.phi - phi_from > 90 + kPhiMargin) {
-          y = next_mandatory(y) - 1;  // on to the vertex's second visit
-          continue;
-        }
-        // Below the bar the fan triangle's angle at the vertex (the step in
-        // phi) scores too low.
-        if (fan_from && uy.fan >= 0 && uy.phi - phi_from < min_fan_step) continue;
-        // Before the next vertex, edge points follow x along one edge (x
-        // itself on it or at its start), farther and farther from x: past
-        // the reach, so is every later one up to that vertex.
-        if (y < next_vertex && ux.fan < 0 && uy.fan < 0 && farther_than(ux.p, uy.p, reach)) {
-          y = next_vertex - 1;
-          continue;
+        if (fan_from && uy.fan >= 0) {
+          if (uy.phi - phi_from > 90 + kPhiMargin) {
+            y = next_mandatory(y) - 1;  // on to the vertex's second visit
+            continue;
+          }
+          // Below the bar the fan triangle's angle at the vertex (the step
+          // in phi) scores too low.
+          if (uy.phi - phi_from < min_fan_step) continue;
         }
         const std::int64_t iy = at(k, y);
         const float cur = value_[static_cast<std::size_t>(iy)];
