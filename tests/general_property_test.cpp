@@ -382,19 +382,20 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Slits 5053 (offset by 1e6), 5106 and 5090 (scaled by 1e-6; an angle
   // of 19.0 degrees before) need the tooth crawl of up to 1,000
   // generations (classify.cpp, kToothGenerations; no band with 250).
-  const std::vector<Case> cases{{Family::slit, 5053},           {Family::slit, 5106},
-                                {Family::slit, 5090},           {Family::spike, 5005},
-                                {Family::comb, 7006},           {Family::comb, 5113},
-                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-                                {Family::spike, 7000},          {Family::moderate, 1008},
-                                {Family::moderate, 1011},       {Family::moderate, 1032},
-                                {Family::moderate, 1065},       {Family::moderate, 1092},
-                                {Family::spike, 5000},          {Family::spike, 5010},
-                                {Family::spike, 5011},          {Family::spike, 5014},
-                                {Family::spike, 5016},          {Family::spike, 5021},
-                                {Family::moderate, 1006},       {Family::moderate, 1024},
-                                {Family::spiral, 7009},         {Family::slit, 7002},
-                                {Family::comb, 7014},           {Family::comb, 7015}};
+  // Moderate 5034 needs the nearest ring edge found within the reach of a
+  // cell's list (ring_band.cpp, nearest_accepted): a staircase vertex 0.3755
+  // from a nearly vertical edge got an edge 0.68 away as its nearest, so
+  // no ring point faced it and there was no band.
+  const std::vector<Case> cases{
+      {Family::moderate, 5034}, {Family::slit, 5053},           {Family::slit, 5106},
+      {Family::slit, 5090},     {Family::spike, 5005},          {Family::comb, 7006},
+      {Family::comb, 5113},     {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
+      {Family::spike, 7000},    {Family::moderate, 1008},       {Family::moderate, 1011},
+      {Family::moderate, 1032}, {Family::moderate, 1065},       {Family::moderate, 1092},
+      {Family::spike, 5000},    {Family::spike, 5010},          {Family::spike, 5011},
+      {Family::spike, 5014},    {Family::spike, 5016},          {Family::spike, 5021},
+      {Family::moderate, 1006}, {Family::moderate, 1024},       {Family::spiral, 7009},
+      {Family::slit, 7002},     {Family::comb, 7014},           {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

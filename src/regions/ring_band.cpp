@@ -242,13 +242,15 @@ class RingBand {
 
   void walk_ring();
   // The nearest point of this ring to p, from the edge lists of p's leaf
-  // or, if it lists no edge of the ring, of the nearest ancestor that does
-  // (every ring edge if none); nearby_edges gets that list's ring edges.
+  // or, if it lists no edge of the ring within reach of the leaf, of the
+  // nearest ancestor that does (every ring edge if none); nearby_edges gets
+  // that list's ring edges.
   Foot nearest_on_ring(const Point& p, std::vector<std::uint32_t>* nearby_edges) const {
     return nearest_accepted(p, nearby_edges, [](const Point&) { return true; });
   }
   // The same among the feet q with accept(q): from the first list (leaf,
-  // then ancestors) that has one; none (d infinite) if no ring edge has.
+  // then ancestors) that has one within its reach; none (d infinite) if no
+  // ring edge has.
   template <class Accept>
   Foot nearest_accepted(const Point& p, std::vector<std::uint32_t>* nearby_edges, Accept accept) const;
   void build_upper();
@@ -409,8 +411,13 @@ RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint3
     const double d = dist(f.q, p);
     if (d < best.d && accept(f.q)) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
   };
-  // The nearest edge of a cell's (or an ancestor's) list is the nearest
-  // edge: the list holds every edge within reach of the cell.
+  // A cell's list holds every edge within reach * g of the cell, so every
+  // edge it leaves out is farther than that from p: the nearest listed edge
+  // is the nearest edge only if it is within reach * g. (One farther off
+  // could be beaten by an unlisted one: moderate domain 5034 took an edge
+  // 0.68 away at a staircase vertex 0.3755 from another, got no ring points
+  // opposite it and had no band.) Otherwise the parent's list decides.
+  const double reach = tree_.options().reach;
   for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
     if (nearby_edges) nearby_edges->clear();
     for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
@@ -418,7 +425,10 @@ RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint3
       if (nearby_edges) nearby_edges->push_back(e);
       consider(e);
     }
-    if (best.d < std::numeric_limits<double>::infinity()) return best;  // some ring edge, accepted
+    const bool root = qt.parent(static_cast<std::uint32_t>(c)) < 0;
+    if (best.d <= reach * qt.size(qt.cells()[static_cast<std::size_t>(c)].key) ||
+        (root && best.d < std::numeric_limits<double>::infinity()))
+      return best;  // the nearest accepted foot of the ring
   }
   if (nearby_edges) nearby_edges->clear();
   for (std::uint32_t e : ring_edges_) consider(e);
