@@ -385,17 +385,23 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Moderate 5034 needs the nearest ring edge found within the reach of a
   // cell's list (ring_band.cpp, nearest_accepted): a staircase vertex 0.3755
   // from a nearly vertical edge got an edge 0.68 away as its nearest, so
-  // no ring point faced it and there was no band.
-  const std::vector<Case> cases{
-      {Family::moderate, 5034}, {Family::slit, 5053},           {Family::slit, 5106},
-      {Family::slit, 5090},     {Family::spike, 5005},          {Family::comb, 7006},
-      {Family::comb, 5113},     {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-      {Family::spike, 7000},    {Family::moderate, 1008},       {Family::moderate, 1011},
-      {Family::moderate, 1032}, {Family::moderate, 1065},       {Family::moderate, 1092},
-      {Family::spike, 5000},    {Family::spike, 5010},          {Family::spike, 5011},
-      {Family::spike, 5014},    {Family::spike, 5016},          {Family::spike, 5021},
-      {Family::moderate, 1006}, {Family::moderate, 1024},       {Family::spiral, 7009},
-      {Family::slit, 7002},     {Family::comb, 7014},           {Family::comb, 7015}};
+  // no ring point faced it and there was no band. Slit 5109 needs the
+  // continued edges left out at a slit's end (classify.hpp,
+  // corner_extension_below_deg; before, no band in the tail they made).
+  const std::vector<Case> cases{{Family::slit, 5109},           {Family::moderate, 5034},
+                                {Family::slit, 5053},           {Family::slit, 5106},
+                                {Family::slit, 5090},           {Family::spike, 5005},
+                                {Family::comb, 7006},           {Family::comb, 5113},
+                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
+                                {Family::spike, 7000},          {Family::moderate, 1008},
+                                {Family::moderate, 1011},       {Family::moderate, 1032},
+                                {Family::moderate, 1065},       {Family::moderate, 1092},
+                                {Family::spike, 5000},          {Family::spike, 5010},
+                                {Family::spike, 5011},          {Family::spike, 5014},
+                                {Family::spike, 5016},          {Family::spike, 5021},
+                                {Family::moderate, 1006},       {Family::moderate, 1024},
+                                {Family::spiral, 7009},         {Family::slit, 7002},
+                                {Family::comb, 7014},           {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -196,6 +196,7 @@ class Classifier {
   // side_away_from_boundary (-2 until computed).
   std::vector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
   std::vector<std::uint8_t> reflex_;
+  std::vector<std::uint8_t> corner_extends_;     // per vertex: reflex, below corner_extension_below_deg
   std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides
   std::vector<bool> general_ring_;               // per ring: meshed by the general band program
   std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
@@ -236,6 +237,9 @@ void Classifier::classify_leaves() {
     for (std::uint32_t v = 0; v < b.vertices.size(); ++v)
       reflex_[v] = geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
                                       b.vertices[b.edges[b.next_edge[v]].b]) < 0;
+    corner_extends_.assign(b.vertices.size(), 0);
+    for (std::uint32_t v = 0; v < b.vertices.size(); ++v)
+      corner_extends_[v] = reflex_[v] && b.interior_angle_deg(v) < opt_.corner_extension_below_deg;
   }
   leaves_ = qt_.leaves();
   interior_.assign(qt_.cells().size(), 0);
@@ -266,7 +270,7 @@ void Classifier::classify_leaves() {
                                  : b.slanted_vertex(v) ? opt_.slanted_reflex_clearance
                                                        : opt_.reflex_clearance;
         if (std::hypot(dx, dy) < clearance * g) in = false;
-        if (!reflex_[v]) continue;
+        if (!reflex_[v] || !corner_extends_[v]) continue;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
         // on the lines the two edge bands already use (no interior corner

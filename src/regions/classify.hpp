@@ -67,6 +67,12 @@ struct ClassifyOptions {
   // edges continued through the vertex into the domain (the single slanted
   // clearance before the slope-dependent one).
   double slanted_corner_alpha = 0.4;
+  // ... but only at reflex vertices below this interior angle. The two
+  // continued edges meet at 360 degrees minus the angle; near a slit's end
+  // (close to 360) they run together, and the cells along them for 3 cell
+  // sides became a tail of band pointing away from the tip, too far from
+  // the ring for any band triangle (slit 5109 of the 1,000-run, seed 5000).
+  double corner_extension_below_deg = 330.0;
   // Clearance from reflex vertices, in cell sides: the band must leave room
   // for the fan around the vertex.
   double reflex_clearance = 0.5;
