@@ -270,7 +270,7 @@ void Classifier::classify_leaves() {
                                  : b.slanted_vertex(v) ? opt_.slanted_reflex_clearance
                                                        : opt_.reflex_clearance;
         if (std::hypot(dx, dy) < clearance * g) in = false;
-        if (!reflex_[v] || !corner_extends_[v]) continue;
+        if (!corner_extends_[v]) continue;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
         // on the lines the two edge bands already use (no interior corner
