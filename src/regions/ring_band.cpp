@@ -418,17 +418,18 @@ RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint3
   // 0.68 away at a staircase vertex 0.3755 from another, got no ring points
   // opposite it and had no band.) Otherwise the parent's list decides.
   const double reach = tree_.options().reach;
-  for (std::int64_t c = tree_.leaf_containing(p); c >= 0; c = qt.parent(static_cast<std::uint32_t>(c))) {
+  for (std::int64_t c = tree_.leaf_containing(p), up; c >= 0; c = up) {
     if (nearby_edges) nearby_edges->clear();
     for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
       if (b_.edges[e].ring != ring_) continue;
       if (nearby_edges) nearby_edges->push_back(e);
       consider(e);
     }
-    const bool root = qt.parent(static_cast<std::uint32_t>(c)) < 0;
-    if (best.d <= reach * qt.size(qt.cells()[static_cast<std::size_t>(c)].key) ||
-        (root && best.d < std::numeric_limits<double>::infinity()))
-      return best;  // the nearest accepted foot of the ring
+    up = qt.parent(static_cast<std::uint32_t>(c));
+    // (The root's list holds every edge.)
+    const double radius = up < 0 ? std::numeric_limits<double>::max()
+                                 : reach * qt.size(qt.cells()[static_cast<std::size_t>(c)].key);
+    if (best.d <= radius) return best;  // the nearest accepted foot of the ring
   }
   if (nearby_edges) nearby_edges->clear();
   for (std::uint32_t e : ring_edges_) consider(e);
