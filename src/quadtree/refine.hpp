@@ -70,6 +70,36 @@ class FeatureTree {
   // must lie in that cell); exact side test against the nearest feature.
   CentreStatus point_status(const Point& p, std::uint32_t cell);
 
+  // The nearest edge to a point p of `cell` among the edges e with a finite
+  // distance(e) (the distance from p to e, infinity to leave e out). A
+  // cell's list holds every edge within reach * g of the cell, so the
+  // nearest listed edge is the nearest edge only if it is within reach * g:
+  // otherwise an edge the list leaves out can be nearer, and the parent's
+  // list decides (the root's holds every edge). `cell` of the result is the
+  // cell whose list decided; edge -1 if no edge has a finite distance.
+  struct NearestEdge {
+    std::int64_t edge = -1;
+    double d = std::numeric_limits<double>::infinity();
+    std::uint32_t cell = 0;
+  };
+  template <class Distance>
+  NearestEdge nearest_listed_edge(std::uint32_t cell, Distance distance) const {
+    NearestEdge best;
+    for (std::int64_t c = cell, up; c >= 0; c = up) {
+      best.cell = static_cast<std::uint32_t>(c);
+      for (std::uint32_t e : edges_near(best.cell)) {
+        const double d = distance(e);
+        if (d < best.d) {
+          best.d = d;
+          best.edge = e;
+        }
+      }
+      up = tree.parent(best.cell);
+      if (up < 0 || best.d <= options_.reach * tree.size(tree.cells()[best.cell].key)) break;
+    }
+    return best;
+  }
+
  private:
   bool wants_split(std::uint32_t cell);
   bool acute_wedge_too_coarse(std::uint32_t cell, std::uint32_t e, std::uint32_t f) const;

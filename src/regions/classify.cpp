@@ -212,19 +212,19 @@ int Classifier::side_away_from_boundary(std::uint32_t c) {
 }
 
 int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
+  if (ft_.edges_near(c).empty()) return -1;
   const auto& b = ft_.boundary();
   const Point o = qt_.centre(qt_.cells()[c].key);
-  double best = std::numeric_limits<double>::infinity();
-  Point near{};
-  for (std::uint32_t e : ft_.edges_near(c)) {
-    const Point f = detail::closest_on_segment(o, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]).q;
-    const double d = std::hypot(f.x - o.x, f.y - o.y);
-    if (d < best) {
-      best = d;
-      near = f;
-    }
-  }
-  if (!std::isfinite(best)) return -1;
+  auto foot = [&](std::uint32_t e) {
+    return detail::closest_on_segment(o, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]).q;
+  };
+  // The nearest edge, not the nearest of c's list (beyond reach an unlisted
+  // edge can be nearer).
+  const quadtree::FeatureTree::NearestEdge n = ft_.nearest_listed_edge(c, [&](std::uint32_t e) {
+    const Point f = foot(e);
+    return std::hypot(f.x - o.x, f.y - o.y);
+  });
+  const Point near = foot(static_cast<std::uint32_t>(n.edge));
   const double vx = near.x - o.x, vy = near.y - o.y;
   if (std::fabs(vx) >= std::fabs(vy)) return vx > 0 ? quadtree::kLeft : quadtree::kRight;
   return vy > 0 ? quadtree::kBottom : quadtree::kTop;

@@ -403,37 +403,29 @@ void RingBand::walk_ring() {
 template <class Accept>
 RingBand::Foot RingBand::nearest_accepted(const Point& p, std::vector<std::uint32_t>* nearby_edges,
                                           Accept accept) const {
-  const auto& qt = tree_.quadtree();
-  Foot best;
-  auto consider = [&](std::uint32_t e) {
-    const detail::SegmentFoot f =
-        detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
-    const double d = dist(f.q, p);
-    if (d < best.d && accept(f.q)) best = {static_cast<std::uint32_t>(order_of_edge_[e]), f.t, d};
+  // Trusting the first list with a ring edge instead (beyond its reach an
+  // unlisted edge can be nearer) gave moderate domain 5034 an edge 0.68
+  // away at a staircase vertex 0.3755 from another: no ring points faced
+  // the vertex and there was no band.
+  auto foot = [&](std::uint32_t e) {
+    return detail::closest_on_segment(p, b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]);
   };
-  // A cell's list holds every edge within reach * g of the cell, so every
-  // edge it leaves out is farther than that from p: the nearest listed edge
-  // is the nearest edge only if it is within reach * g. (One farther off
-  // could be beaten by an unlisted one: moderate domain 5034 took an edge
-  // 0.68 away at a staircase vertex 0.3755 from another, got no ring points
-  // opposite it and had no band.) Otherwise the parent's list decides.
-  const double reach = tree_.options().reach;
-  for (std::int64_t c = tree_.leaf_containing(p), up; c >= 0; c = up) {
-    if (nearby_edges) nearby_edges->clear();
-    for (std::uint32_t e : tree_.edges_near(static_cast<std::uint32_t>(c))) {
-      if (b_.edges[e].ring != ring_) continue;
-      if (nearby_edges) nearby_edges->push_back(e);
-      consider(e);
-    }
-    up = qt.parent(static_cast<std::uint32_t>(c));
-    // (The root's list holds every edge.)
-    const double radius = up < 0 ? std::numeric_limits<double>::max()
-                                 : reach * qt.size(qt.cells()[static_cast<std::size_t>(c)].key);
-    if (best.d <= radius) return best;  // the nearest accepted foot of the ring
+  const quadtree::FeatureTree::NearestEdge n =
+      tree_.nearest_listed_edge(tree_.leaf_containing(p), [&](std::uint32_t e) {
+        if (b_.edges[e].ring != ring_) return std::numeric_limits<double>::infinity();
+        const detail::SegmentFoot f = foot(e);
+        return accept(f.q) ? dist(f.q, p) : std::numeric_limits<double>::infinity();
+      });
+  if (nearby_edges) {
+    nearby_edges->clear();
+    if (n.edge >= 0)
+      for (std::uint32_t e : tree_.edges_near(n.cell))
+        if (b_.edges[e].ring == ring_) nearby_edges->push_back(e);
   }
-  if (nearby_edges) nearby_edges->clear();
-  for (std::uint32_t e : ring_edges_) consider(e);
-  return best;
+  Foot best;
+  if (n.edge < 0) return best;
+  const auto e = static_cast<std::uint32_t>(n.edge);
+  return {static_cast<std::uint32_t>(order_of_edge_[e]), foot(e).t, n.d};
 }
 
 std::vector<StairVertex> RingBand::near_stairs(const Point& p, double r) const {
