@@ -388,20 +388,38 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // no ring point faced it and there was no band. Slit 5109 needs the
   // continued edges left out at a slit's end (classify.hpp,
   // corner_extension_below_deg; before, no band in the tail they made).
-  const std::vector<Case> cases{{Family::slit, 5109},           {Family::moderate, 5034},
-                                {Family::slit, 5053},           {Family::slit, 5106},
-                                {Family::slit, 5090},           {Family::spike, 5005},
-                                {Family::comb, 7006},           {Family::comb, 5113},
-                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-                                {Family::spike, 7000},          {Family::moderate, 1008},
-                                {Family::moderate, 1011},       {Family::moderate, 1032},
-                                {Family::moderate, 1065},       {Family::moderate, 1092},
-                                {Family::spike, 5000},          {Family::spike, 5010},
-                                {Family::spike, 5011},          {Family::spike, 5014},
-                                {Family::spike, 5016},          {Family::spike, 5021},
-                                {Family::moderate, 1006},       {Family::moderate, 1024},
-                                {Family::spiral, 7009},         {Family::slit, 7002},
-                                {Family::comb, 7014},           {Family::comb, 7015}};
+  // Comb 5088 needs the square step's lead-in (ring_band.cpp,
+  // find_square_steps; before, no band beside a wall of two fine cells
+  // whose square a one-cell tooth's side met).
+  const std::vector<Case> cases{{Family::comb, 5088},
+                                {Family::slit, 5109},
+                                {Family::moderate, 5034},
+                                {Family::slit, 5053},
+                                {Family::slit, 5106},
+                                {Family::slit, 5090},
+                                {Family::spike, 5005},
+                                {Family::comb, 7006},
+                                {Family::comb, 5113},
+                                {Family::near_collinear, 7006},
+                                {Family::near_collinear, 7003},
+                                {Family::spike, 7000},
+                                {Family::moderate, 1008},
+                                {Family::moderate, 1011},
+                                {Family::moderate, 1032},
+                                {Family::moderate, 1065},
+                                {Family::moderate, 1092},
+                                {Family::spike, 5000},
+                                {Family::spike, 5010},
+                                {Family::spike, 5011},
+                                {Family::spike, 5014},
+                                {Family::spike, 5016},
+                                {Family::spike, 5021},
+                                {Family::moderate, 1006},
+                                {Family::moderate, 1024},
+                                {Family::spiral, 7009},
+                                {Family::slit, 7002},
+                                {Family::comb, 7014},
+                                {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -38,9 +38,11 @@ constexpr int kPocketWidth = 6;
 // points per tent scale, the inner points of a pocket's bridge,
 constexpr std::size_t kTentSlot = 2;
 constexpr std::size_t kBridgeSlot = kTentSlot + 2 * kTentScales;
-// and the centre of a square step's fan.
+// the centre of a square step's fan, and that of a square step with a
+// lead-in (it starts a vertex earlier, which may have a step of its own).
 constexpr std::size_t kStepSlot = kBridgeSlot + (kPocketWidth - 1);
-constexpr std::size_t kSlots = kStepSlot + 1;
+constexpr std::size_t kLeadStepSlot = kStepSlot + 1;
+constexpr std::size_t kSlots = kLeadStepSlot + 1;
 
 using geometry::format_point;
 
@@ -267,6 +269,12 @@ class RingBand {
     std::size_t i = 0, c = 0, l = 0;  // stairs_ indices, c and l counted on from i (may pass n)
     Point o;                          // the square's centre
     double a = 0;                     // its side
+    // The staircase reaches i along the square's fourth side (its last
+    // lead_in vertices before i lie on it) or leaves l along the third (its
+    // first lead_out vertices after l): the move starts at the first vertex
+    // on the fourth side and ends at the last on the third (see
+    // find_square_steps).
+    std::size_t lead_in = 0, lead_out = 0;
   };
   void find_square_steps();
   // Staircase vertex j of stairs_ (the cyclic order, j unwrapped: taken
@@ -517,6 +525,15 @@ std::vector<std::vector<EdgeCandidate>> RingBand::edge_candidates() {
     const double reach = 2 * opt_.max_reach * st.a;
     for (const Point& p : {stair_at(st.i).p, st.o, stair_at(st.l).p})
       add_ray_candidates(cand, p, dir, c.g, reach);
+    // With a lead-in the chain's first side is W O, parallel to A C; with
+    // a lead-out its last is O E, parallel to C L.
+    const Point &a = stair_at(st.i).p, &l = stair_at(st.l).p;
+    if (st.lead_in > 0)
+      for (const Point& p : {stair_at(st.i + stairs_.vertices.size() - st.lead_in).p, st.o})
+        add_ray_candidates(cand, p, {l.x - c.p.x, l.y - c.p.y}, c.g, reach);
+    if (st.lead_out > 0)
+      for (const Point& p : {st.o, stair_at(st.l + st.lead_out).p})
+        add_ray_candidates(cand, p, {a.x - c.p.x, a.y - c.p.y}, c.g, reach);
   }
   return cand;
 }
@@ -907,7 +924,9 @@ void RingBand::build_lower() {
 // mesh with the steps and 24 without (square_with_crack.txt among the 7:
 // RingBandSquareStep).
 // The diagonal's sides need ring points on the normals through A, O and L
-// (edge_candidates).
+// (edge_candidates). Where the staircase runs along the square's other two
+// sides on its way in or out (a lead-in or lead-out, find_square_steps),
+// the fan takes those sides too.
 void RingBand::find_turns() {
   const std::size_t n = stairs_.vertices.size();
   auto sp = [&](std::size_t j) -> const Point& { return stair_at(j).p; };
@@ -948,25 +967,61 @@ void RingBand::find_square_steps() {
     if (!(ft.d > 0.75 * a && orient2d(b_.vertices[ed.a], b_.vertices[ed.b], O) > 0)) continue;
     on_chain.clear();
     for (std::size_t j = i; j <= l; ++j) on_chain.insert(key_of(sp(j)));
+    // A lead-in: the staircase comes to A along the square's fourth side
+    // D A (D the fourth corner) from outside the square; or a lead-out: it
+    // leaves L along the third side L D. Their vertices on those sides lie
+    // on the square but not in the half square the fan covers, and those
+    // sides face no ring point the band could use (they all lie beyond the
+    // square), so the fan takes them too: from W, the first vertex on the
+    // fourth side, (W, A, O) is the right isosceles triangle when W is the
+    // side's midpoint, and likewise (L, E, O) to the last, E, on the third.
+    // Comb domain 5088 had no band without the lead-in: a wall of two fine
+    // cells beside a one-cell tooth whose side was the square's.
+    const Point D{A.x + L.x - C.x, A.y + L.y - C.y};
+    auto on_side = [&](const Point& q, const Point& corner) {
+      return !(q == corner) && orient2d(corner, D, q) == 0 && geometry::dot_sign(q, corner, D) <= 0;
+    };
+    std::size_t lead_in = 0, lead_out = 0;
+    while (l + lead_in + 2 < i + n && on_side(sp(i + n - 1 - lead_in), A)) {
+      on_chain.insert(key_of(sp(i + n - 1 - lead_in)));
+      ++lead_in;
+    }
+    while (l + lead_out + 3 + lead_in < i + n && on_side(sp(l + 1 + lead_out), L)) {
+      on_chain.insert(key_of(sp(l + 1 + lead_out)));
+      ++lead_out;
+    }
+    auto in_square = [&](const Point& q) {
+      return std::fabs(q.x - O.x) <= a / 2 && std::fabs(q.y - O.y) <= a / 2;
+    };
+    if ((lead_in > 0 && in_square(sp(i + n - 1 - lead_in))) ||
+        (lead_out > 0 && in_square(sp(l + 1 + lead_out))))
+      continue;
     bool empty = true;
     for (const StairVertex& sv : near_stairs(O, 0.75 * a))
-      if (std::fabs(sv.p.x - O.x) <= a / 2 && std::fabs(sv.p.y - O.y) <= a / 2 &&
-          !on_chain.count(key_of(sv.p)))
-        empty = false;
-    if (empty) square_steps_.push_back({i, c, l, O, a});
+      if (in_square(sv.p) && !on_chain.count(key_of(sv.p))) empty = false;
+    if (empty) square_steps_.push_back({i, c, l, O, a, lead_in, lead_out});
   }
 }
 
 void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& st,
                                const std::vector<double>& P, std::vector<std::uint8_t>& has_node) {
-  const Point A = stair_[i].p, C = stair_at(st.c).p, O = st.o;
+  const Point C = stair_at(st.c).p, O = st.o;
   const double a = st.a;
+  // With a lead-in the move starts on the fourth side, with a lead-out it
+  // ends on the third.
+  if (st.lead_in > i || l + st.lead_out > stairs_.vertices.size()) return;
+  const std::size_t from = i - st.lead_in, end = l + st.lead_out;
   // The fan over the chain's mandatory vertices and the optional ones at
   // the sides' midpoints (the others stay unused); O lies right of the
   // chain, in the band.
-  std::vector<Point> fan{A};
+  std::vector<Point> fan{stair_[from].p};
+  for (std::size_t j = from + 1; j <= i; ++j)
+    if (j == i || !stair_[j].optional || dist(stair_[j].p, stair_[i].p) == a / 2) fan.push_back(stair_[j].p);
   for (std::size_t j = i + 1; j <= l; ++j)
     if (j == l || !stair_[j].optional || dist(stair_[j].p, C) == a / 2) fan.push_back(stair_[j].p);
+  for (std::size_t j = l + 1; j <= end; ++j)
+    if (j == end || !stair_[j].optional || dist(stair_[j].p, stair_[l].p) == a / 2)
+      fan.push_back(stair_[j].p);
   std::vector<std::array<Point, 3>> tri;
   float score = kStartScore;
   for (std::size_t j = 0; j + 1 < fan.size(); ++j) {
@@ -975,17 +1030,17 @@ void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& s
     tri.push_back(t);
   }
   if (score < 0) return;
-  const std::uint32_t k = static_cast<std::uint32_t>(kSlots * i),
-                      to = k + static_cast<std::uint32_t>(kStepSlot);
+  const std::uint32_t k = static_cast<std::uint32_t>(kSlots * from),
+                      to = k + static_cast<std::uint32_t>(st.lead_in > 0 ? kLeadStepSlot : kStepSlot);
   lower_[to] = LowerNode{O, (P[i] + P[l]) / 2, stair_[i].g, -1};
   has_node[to] = 1;
   LowerMove first{to, score};
-  first.notch = static_cast<std::int32_t>(i + 1);
-  first.notch_end = static_cast<std::int32_t>(l - 1);
+  first.notch = static_cast<std::int32_t>(from + 1);
+  first.notch_end = static_cast<std::int32_t>(end - 1);
   first.fill = static_cast<std::int32_t>(fills_.size());
   fills_.push_back(std::move(tri));
   lower_moves_[k].push_back(first);
-  lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * l)));
+  lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * end)));
 }
 
 // A pocket: from staircase vertex i the staircase runs down a wall, turns
