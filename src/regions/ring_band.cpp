@@ -39,7 +39,8 @@ constexpr int kPocketWidth = 6;
 constexpr std::size_t kTentSlot = 2;
 constexpr std::size_t kBridgeSlot = kTentSlot + 2 * kTentScales;
 // the centre of a square step's fan, and that of a square step with a
-// lead-in (it starts a vertex earlier, which may have a step of its own).
+// lead-in (it starts on the square's fourth side, at a vertex that may
+// have a step of its own).
 constexpr std::size_t kStepSlot = kBridgeSlot + (kPocketWidth - 1);
 constexpr std::size_t kLeadStepSlot = kStepSlot + 1;
 constexpr std::size_t kSlots = kLeadStepSlot + 1;
