@@ -1016,13 +1016,15 @@ void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& s
   // the sides' midpoints (the others stay unused); O lies right of the
   // chain, in the band.
   std::vector<Point> fan{stair_[from].p};
-  for (std::size_t j = from + 1; j <= i; ++j)
-    if (j == i || !stair_[j].optional || dist(stair_[j].p, stair_[i].p) == a / 2) fan.push_back(stair_[j].p);
-  for (std::size_t j = i + 1; j <= l; ++j)
-    if (j == l || !stair_[j].optional || dist(stair_[j].p, C) == a / 2) fan.push_back(stair_[j].p);
-  for (std::size_t j = l + 1; j <= end; ++j)
-    if (j == end || !stair_[j].optional || dist(stair_[j].p, stair_[l].p) == a / 2)
-      fan.push_back(stair_[j].p);
+  // The chain's vertices after j0 up to j1, the midpoints of its sides
+  // being those a / 2 from `corner`.
+  auto take = [&](std::size_t j0, std::size_t j1, const Point& corner) {
+    for (std::size_t j = j0 + 1; j <= j1; ++j)
+      if (j == j1 || !stair_[j].optional || dist(stair_[j].p, corner) == a / 2) fan.push_back(stair_[j].p);
+  };
+  take(from, i, stair_[i].p);  // the lead-in, on the fourth side
+  take(i, l, C);               // the two sides at C
+  take(l, end, stair_[l].p);   // the lead-out, on the third side
   std::vector<std::array<Point, 3>> tri;
   float score = kStartScore;
   for (std::size_t j = 0; j + 1 < fan.size(); ++j) {
