@@ -1,7 +1,8 @@
 // SVG picture of a mesh: triangles coloured by their largest angle.
 //
 // Size stays sensible for big meshes: triangles are grouped into one <path>
-// per colour (1-degree bins from 60 to 90, black for obtuse), coordinates are
+// per colour (1-degree bins from 60 to 90, black for obtuse beyond G2's
+// rounding tolerance), coordinates are
 // pixels with 6 significant digits, and edge strokes are dropped above
 // kMaxStrokedTriangles (they would paint the picture solid anyway).
 #include <algorithm>
@@ -20,7 +21,6 @@
 
 namespace nicemesh::io {
 namespace {
-
 
 constexpr double kDrawingSize = 1000;  // px, the longer side of the mesh
 constexpr double kMargin = 10;
@@ -79,7 +79,7 @@ void write_svg(const std::string& path, const Mesh& mesh) {
   // One path per colour bin; bin kColourBins is the obtuse (black) bin.
   std::vector<std::string> paths(kColourBins + 1);
   double min_angle = mesh.triangles.empty() ? 0 : 180, max_angle = 0;
-  std::size_t obtuse = 0;
+  std::size_t obtuse = 0, within_tolerance = 0;
   for (const auto& t : mesh.triangles) {
     const Point &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     const std::array<double, 3> angles = {geometry::angle_deg(a, b, c), geometry::angle_deg(b, c, a),
@@ -88,9 +88,17 @@ void write_svg(const std::string& path, const Mesh& mesh) {
     min_angle = std::min({min_angle, angles[0], angles[1], angles[2]});
     max_angle = std::max(max_angle, largest);
     // Obtuse is decided exactly, the bin of the others from the float angle.
-    const bool is_obtuse =
+    // A right angle at a rounded point on a slanted segment can be obtuse on
+    // the doubles by less than G2's tolerance (kRightAngleToleranceDeg); the
+    // checker accepts it, so it is drawn as 90 degrees and counted apart
+    // (Capital_A.txt has 30 such triangles and no obtuse one).
+    const bool exactly_obtuse =
         geometry::dot_sign(a, b, c) < 0 || geometry::dot_sign(b, c, a) < 0 || geometry::dot_sign(c, a, b) < 0;
+    const bool is_obtuse = exactly_obtuse && (geometry::obtuse_beyond_tolerance(a, b, c) ||
+                                              geometry::obtuse_beyond_tolerance(b, c, a) ||
+                                              geometry::obtuse_beyond_tolerance(c, a, b));
     obtuse += is_obtuse ? 1 : 0;
+    within_tolerance += exactly_obtuse && !is_obtuse ? 1 : 0;
     const int bin = is_obtuse ? kColourBins
                               : std::clamp(static_cast<int>(std::floor(largest - 60.0)), 0, kColourBins - 1);
     std::string& out = paths[static_cast<std::size_t>(bin)];
@@ -145,6 +153,9 @@ void write_svg(const std::string& path, const Mesh& mesh) {
   }
 
   // Legend: the colour scale and the statistics.
+  const std::string rounding_note =
+      within_tolerance == 0 ? std::string()
+                            : ", " + std::to_string(within_tolerance) + " right within 1e-7&#176; (rounding)";
   const double y0 = height + 8;
   std::fprintf(out,
                "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"13\">\n"
@@ -157,11 +168,11 @@ void write_svg(const std::string& path, const Mesh& mesh) {
                "<rect x=\"%.6g\" y=\"%.6g\" width=\"14\" height=\"14\" fill=\"black\"/>\n"
                "<text x=\"%.6g\" y=\"%.6g\">&gt; 90&#176;</text>\n"
                "<text x=\"%.6g\" y=\"%.6g\">%zu triangles, %zu vertices, min angle %.2f&#176;, "
-               "max angle %.2f&#176;, %zu obtuse</text>\n"
+               "max angle %.2f&#176;, %zu obtuse%s</text>\n"
                "</g>\n</svg>\n",
                kMargin, y0 + 11, kMargin + 100, y0, kMargin + 100, y0 + 28, kMargin + 220, y0 + 28,
                kMargin + 340, y0 + 28, kMargin + 360, y0, kMargin + 380, y0 + 11, kMargin, y0 + 48,
-               mesh.triangles.size(), num_vertices, min_angle, max_angle, obtuse);
+               mesh.triangles.size(), num_vertices, min_angle, max_angle, obtuse, rounding_note.c_str());
   file.close();
 }
 

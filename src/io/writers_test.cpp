@@ -306,6 +306,13 @@ TEST(Writers, SvgIsWellFormedWithOneSubpathPerTriangleAndLegend) {
   // One obtuse triangle in the corner: drawn black.
   mesh.vertices.push_back({-1, -0.1});
   mesh.triangles.push_back({static_cast<std::uint32_t>(mesh.vertices.size() - 1), 1, 0});
+  // And a right angle that rounding made obtuse by about 6e-11 degrees
+  // (accepted by G2's tolerance): drawn as 90 degrees, counted apart.
+  const auto o = static_cast<std::uint32_t>(mesh.vertices.size());
+  mesh.vertices.push_back({10, 10});
+  mesh.vertices.push_back({11, 10});
+  mesh.vertices.push_back({10 - 1e-12, 11});
+  mesh.triangles.push_back({o, o + 1, o + 2});
   const std::string path = output_dir() + "/grid.svg";
   write_svg(path, mesh);
   const std::string text = read_text(path);
@@ -323,7 +330,13 @@ TEST(Writers, SvgIsWellFormedWithOneSubpathPerTriangleAndLegend) {
   EXPECT_EQ(subpaths, mesh.triangles.size());
   EXPECT_NE(triangles.find("fill=\"#000000\""), std::string::npos) << "the obtuse triangle is not black";
   EXPECT_NE(text.find(std::to_string(mesh.triangles.size()) + " triangles"), std::string::npos);
-  EXPECT_NE(text.find("1 obtuse"), std::string::npos);
+  EXPECT_NE(text.find("1 obtuse, 1 right within 1e-7"), std::string::npos);
+  std::size_t black = 0;
+  for (std::size_t at = triangles.find("fill=\"#000000\""); at < triangles.size();
+       at = triangles.find("fill=\"#000000\"", at + 1))
+    for (std::size_t m = at; m < triangles.size() && triangles[m] != '/'; ++m)
+      black += triangles[m] == 'M' ? 1 : 0;
+  EXPECT_EQ(black, 1u) << "only the triangle obtuse beyond the tolerance is black";
   EXPECT_NE(text.find("id=\"boundary\""), std::string::npos);
 }
 
