@@ -129,6 +129,11 @@ float triangle_score(const Point& a, const Point& b, const Point& c, int skip = 
   return score;
 }
 
+// Bounding box of a block of consecutive upper points (see rejects_all).
+struct PointBox {
+  double x0, y0, x1, y1;
+};
+
 // The first tests of upper_step(node, x, y) for one (node, x) and many y,
 // with the constants of the pair computed once: the step's triangle
 // (u, w, L) (u = upper point x, w = upper point y, L the node) is refused
@@ -141,8 +146,9 @@ float triangle_score(const Point& a, const Point& b, const Point& c, int skip = 
 class UpperStepFilter {
  public:
   UpperStepFilter(const Point& u, const Point& l, double reach, double rounding = 0)
-      : u_(u), l_(l), reach_(reach) {
+      : u_(u), l_(l), reach_(reach), lx_(l.x - u.x), ly_(l.y - u.y) {
     const double ul = std::sqrt((l.x - u.x) * (l.x - u.x) + (l.y - u.y) * (l.y - u.y));  // not hypot: slower
+    ul_ = ul;
     // Plus twice triangle_score's rounding allowance (its longer leg is at
     // most reach + ul).
     margin_u_ = 1e-6 * ul * reach + 2 * rounding * (reach + ul);
@@ -151,16 +157,41 @@ class UpperStepFilter {
   }
   bool rejects(const Point& w) const {
     if (farther_than(u_, w, reach_)) return true;
-    const double wx = w.x - u_.x, wy = w.y - u_.y, lx = l_.x - u_.x, ly = l_.y - u_.y;
+    const double wx = w.x - u_.x, wy = w.y - u_.y, lx = lx_, ly = ly_;
     const double at_u = wx * lx + wy * ly;                            // (w - u) . (L - u)
     const double cross = wx * ly - wy * lx;                           // (w - u) x (L - u)
     const double at_l = (w.x - l_.x) * (-lx) + (w.y - l_.y) * (-ly);  // (w - L) . (u - L)
     return at_u < -margin_u_ || cross < -margin_u_ || at_l < -margin_l_;
   }
+  // True only if rejects(w) holds for every point w of the box: the box is
+  // farther than the reach, or one of the three linear forms of rejects is
+  // below its margin at the box corner where the form is largest. The slack
+  // covers the rounding of a form at that corner and at any point of the
+  // box (coordinates of one ulp `ulp` at most, lengths up to `ext`): both
+  // use the same rounded L - u, so the form at a point is at most the form
+  // at the corner in exact arithmetic, and within the slack in floating
+  // point. A block it skips holds no point that rejects would let through.
+  bool rejects_all(const PointBox& b, double ulp) const {
+    const double dx = std::max({b.x0 - u_.x, 0.0, u_.x - b.x1});
+    const double dy = std::max({b.y0 - u_.y, 0.0, u_.y - b.y1});
+    const double r = reach_ * (1 + 1e-9) + 8 * ulp;
+    if (dx * dx + dy * dy > r * r) return true;
+    const double ext = reach_ + ul_ + (b.x1 - b.x0) + (b.y1 - b.y0);
+    const double slack = 16 * (ulp + 2.3e-16 * ext) * (std::fabs(lx_) + std::fabs(ly_));
+    // (w - u) . (L - u), largest towards L - u.
+    const double ax = lx_ >= 0 ? b.x1 : b.x0, ay = ly_ >= 0 ? b.y1 : b.y0;
+    if ((ax - u_.x) * lx_ + (ay - u_.y) * ly_ < -margin_u_ - slack) return true;
+    // (w - u) x (L - u) = (w - u).x ly - (w - u).y lx.
+    const double cx = ly_ >= 0 ? b.x1 : b.x0, cy = lx_ <= 0 ? b.y1 : b.y0;
+    if ((cx - u_.x) * ly_ - (cy - u_.y) * lx_ < -margin_u_ - slack) return true;
+    // (w - L) . (u - L), largest towards u - L.
+    const double bx = lx_ >= 0 ? b.x0 : b.x1, by = ly_ >= 0 ? b.y0 : b.y1;
+    return (bx - l_.x) * (-lx_) + (by - l_.y) * (-ly_) < -margin_l_ - slack;
+  }
 
  private:
   Point u_, l_;
-  double reach_, margin_u_ = 0, margin_l_ = 0;
+  double reach_, lx_, ly_, ul_ = 0, margin_u_ = 0, margin_l_ = 0;
 };
 
 struct UpperPoint {
@@ -225,6 +256,8 @@ struct Back {
   std::uint16_t dx;
 };
 constexpr std::int64_t kMaxUpperStep = 400;  // points an upper step may span (solve)
+// Upper points per block of the y loop's skips (solve, build_upper_blocks).
+constexpr std::int64_t kUpperBlock = 16;
 
 class RingBand {
  public:
@@ -337,10 +370,16 @@ class RingBand {
   // along a path), so every state that can is computed exactly as without
   // it, and a result at most `bar` means only that this start is no better.
   float solve(std::int64_t x0, bool keep_back, float bar = kUnreached);
+  // The program's pass over the states (solve and starts_beating; Labels
+  // is ValueLabels or StartLabels); returns the last node it reached.
+  template <class Labels>
+  std::size_t sweep(Labels& labels, float bar) const;
+  std::vector<bool> starts_beating(const std::vector<std::int64_t>& starts, float bar);
   // Index of state (lower node k, upper point x) in value_ / back_; x must
   // lie in node k's window.
   std::int64_t state(std::size_t k, std::int64_t x) const { return base_[k] + (x - lo_[k]); }
   BandResult reconstruct(std::int64_t x0);
+  void build_upper_blocks();
   void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
   void certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
                            const std::vector<std::int64_t>& used_x) const;
@@ -358,6 +397,12 @@ class RingBand {
 
   std::vector<UpperPoint> upper_;
   std::int64_t m_ = 0;
+  // Per block of kUpperBlock upper points (by index, the last one shorter):
+  // their bounding box. solve's upper steps pass over a block that
+  // UpperStepFilter::rejects_all (see build_upper_blocks); coord_ulp_ is
+  // one ulp of the band's largest coordinate.
+  std::vector<PointBox> upper_boxes_;
+  double coord_ulp_ = 0;
   std::vector<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
 
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
@@ -1254,29 +1299,80 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   return s;
 }
 
-float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
-  // Only the states of the nodes the last solve reached were written: the
-  // rest still hold kUnreached (the first solve fills the whole table).
-  const auto n_states = static_cast<std::size_t>(base_.back());
-  if (value_.size() != n_states)
-    value_.assign(n_states, kUnreached);
-  else
-    std::fill(value_.begin(), value_.begin() + static_cast<std::ptrdiff_t>(written_end_), kUnreached);
-  // Every state a keep_back solve reaches gets its back pointer with its
-  // value, and reconstruct follows only those: the table is not filled
-  // (its pages are touched only where written).
-  if (keep_back) back_ = util::UninitArray<Back>(n_states);
-  auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
-    return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
-  };
-  const std::int64_t s0 = at(0, x0);
-  if (s0 < 0) return kUnreached;
-  value_[static_cast<std::size_t>(s0)] = kStartScore;
+// Most upper steps that solve looks at are refused by UpperStepFilter (on
+// nazca_monkey.dat 296 of 466 million; 92 million beyond the reach, the
+// others on the wrong side of u or L): runs of consecutive upper points,
+// since the points come in ring order. A block whose box the filter
+// rejects as a whole is passed over. The program's values and choices are
+// the same: no point of the block would have changed a value, and where
+// solve's fan test would have jumped from a point of the block to the fan
+// vertex's second visit, the points after the block up to there are ring
+// points of the same fan with larger phi, so the first of them jumps
+// to the same place.
+void RingBand::build_upper_blocks() {
+  const auto blocks = static_cast<std::size_t>((m_ + kUpperBlock - 1) / kUpperBlock);
+  upper_boxes_.assign(
+      blocks, PointBox{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                       -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+  coord_ulp_ = 0;
+  for (std::size_t i = 0; i < upper_.size(); ++i) {
+    const UpperPoint& u = upper_[i];
+    PointBox& b = upper_boxes_[i / static_cast<std::size_t>(kUpperBlock)];
+    b = {std::min(b.x0, u.p.x), std::min(b.y0, u.p.y), std::max(b.x1, u.p.x), std::max(b.y1, u.p.y)};
+    coord_ulp_ = std::max(coord_ulp_, geometry::largest_ulp(u.p, u.p));
+  }
+  for (const LowerNode& n : lower_) coord_ulp_ = std::max(coord_ulp_, geometry::largest_ulp(n.p, n.p));
+}
+
+// The program's labels of the states, for sweep: the best score of a path
+// from the start (and its back pointer, if kept); solve's table.
+struct ValueLabels {
+  float* value;
+  Back* back;  // null: not kept
+  using Source = float;
+  Source source(std::size_t s) const { return value[s]; }
+  static bool live(Source v, float bar) { return v > bar; }
+  // Can a step from a state worth v, whose fixed triangles score `extra`,
+  // raise state t?
+  bool may_gain(Source v, std::size_t t, float extra) const { return value[t] < std::min(v, extra); }
+  float floor(std::size_t t, float bar) const { return std::max(value[t], bar); }
+  bool take(Source v, std::size_t t, float score, Back b) {
+    const float s = std::min(v, score);
+    if (s <= value[t]) return false;
+    value[t] = s;
+    if (back != nullptr) back[t] = b;
+    return true;
+  }
+};
+
+// The other labels: which of up to 16 starts reach a state on a path whose
+// every step scores above the bar (bit j for start j); starts_beating's
+// table. A state is reached so by a start exactly when that start's solve
+// with the same bar gives it a value above the bar.
+struct StartLabels {
+  std::uint16_t* mask;
+  float bar;
+  using Source = std::uint16_t;
+  Source source(std::size_t s) const { return mask[s]; }
+  static bool live(Source m, float) { return m != 0; }
+  bool may_gain(Source m, std::size_t t, float extra) const {
+    return extra > bar && (mask[t] | m) != mask[t];
+  }
+  float floor(std::size_t, float b) const { return b; }
+  bool take(Source m, std::size_t t, float score, Back) {
+    if (score <= bar) return false;
+    mask[t] = static_cast<std::uint16_t>(mask[t] | m);
+    return true;
+  }
+};
+
+template <class Labels>
+std::size_t RingBand::sweep(Labels& labels, float bar) const {
   const std::size_t last = lower_.size() - 1;
   // The last node with a reached state: upper steps stay in their node and
   // lower moves go forward, so no state after it is reached once the loop
-  // passes it. Later starts (with a high bar) mostly die within a few
-  // nodes; their solves end there instead of scanning the whole ring.
+  // passes it. A sweep with a high bar that dies early ends there instead
+  // of scanning the whole ring.
   std::size_t frontier = 0;  // at most last: lower moves go to nodes of the ring
   // The smallest step in phi (degrees) whose fan triangle can score above
   // the bar: its angle at the vertex is the step (within kPhiMargin, the
@@ -1292,8 +1388,8 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
     if (hi_[k] < lo_[k]) continue;
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
-      const float v = value_[static_cast<std::size_t>(at(k, x))];
-      if (v <= bar) continue;  // bar >= kUnreached: unreached states too
+      const auto from = labels.source(static_cast<std::size_t>(state(k, x)));
+      if (!Labels::live(from, bar)) continue;  // bar >= kUnreached: unreached states too
       // Upper steps within this node: up to the next mandatory point, or
       // beyond it over a cuttable vertex (both visits of a fanned one) or in
       // a cap step.
@@ -1313,7 +1409,17 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
       const bool fan_from = ux.fan >= 0 || ux.vertex < 0;  // a fan triangle follows a step to a ring point
       const float phi_from = ux.fan >= 0 ? ux.phi : 0.0f;
       const UpperStepFilter filter(ux.p, lower_[k].p, opt_.max_reach * lower_[k].g, rounding_);
+      std::int64_t block_end = x + 1;  // extended index where the next block starts
       for (std::int64_t y = x + 1; y <= limit; ++y) {
+        if (y >= block_end) {
+          const std::int64_t r = wrap(y);
+          const auto blk = static_cast<std::size_t>(r / kUpperBlock);
+          block_end = y + std::min((r / kUpperBlock + 1) * kUpperBlock, m_) - r;
+          if (filter.rejects_all(upper_boxes_[blk], coord_ulp_)) {
+            y = block_end - 1;
+            continue;
+          }
+        }
         const UpperPoint& uy = up(y);
         if (fan_from && uy.fan >= 0) {
           if (uy.phi - phi_from > 90 + kPhiMargin) {
@@ -1324,34 +1430,83 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
           // in phi) scores too low.
           if (uy.phi - phi_from < min_fan_step) continue;
         }
-        const std::int64_t iy = at(k, y);
-        const float cur = value_[static_cast<std::size_t>(iy)];
-        if (cur >= v || filter.rejects(uy.p)) continue;
-        const float s = std::min(v, upper_step(node, x, y, nullptr, std::max(cur, bar)));
-        if (s > cur) {
-          value_[static_cast<std::size_t>(iy)] = s;
-          if (keep_back) back_[static_cast<std::size_t>(iy)] = {-1, static_cast<std::uint16_t>(y - x)};
-        }
+        const auto to = static_cast<std::size_t>(state(k, y));  // x < y <= hi_[k]
+        if (!labels.may_gain(from, to, kStartScore) || filter.rejects(uy.p)) continue;
+        labels.take(from, to, upper_step(node, x, y, nullptr, labels.floor(to, bar)),
+                    Back{-1, static_cast<std::uint16_t>(y - x)});
       }
       if (k == last) continue;
       for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
         const LowerMove& mv = lower_moves_[k][mi];
-        const std::int64_t it = at(mv.to, x);
-        if (it < 0) continue;
-        const float cur = value_[static_cast<std::size_t>(it)];
-        if (cur >= std::min(v, mv.extra)) continue;
-        const float s = std::min(v, lower_step(node, mv, x, nullptr, std::max(cur, bar)));
-        if (s > cur) {
-          value_[static_cast<std::size_t>(it)] = s;
+        if (x < lo_[mv.to] || x > hi_[mv.to]) continue;
+        const auto to = static_cast<std::size_t>(state(mv.to, x));
+        if (!labels.may_gain(from, to, mv.extra)) continue;
+        if (labels.take(from, to, lower_step(node, mv, x, nullptr, labels.floor(to, bar)),
+                        Back{mv.incoming, 0}))
           frontier = std::max<std::size_t>(frontier, mv.to);
-          if (keep_back) back_[static_cast<std::size_t>(it)] = {mv.incoming, 0};
-        }
       }
     }
   }
+  return frontier;
+}
+
+float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
+  // Only the states of the nodes the last solve reached were written: the
+  // rest still hold kUnreached (the first solve fills the whole table).
+  const auto n_states = static_cast<std::size_t>(base_.back());
+  if (value_.size() != n_states)
+    value_.assign(n_states, kUnreached);
+  else
+    std::fill(value_.begin(), value_.begin() + static_cast<std::ptrdiff_t>(written_end_), kUnreached);
+  // Every state a keep_back solve reaches gets its back pointer with its
+  // value, and reconstruct follows only those: the table is not filled
+  // (its pages are touched only where written).
+  if (keep_back) back_ = util::UninitArray<Back>(n_states);
+  auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
+    return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
+  };
+  const std::int64_t s0 = at(0, x0);
+  written_end_ = 0;
+  if (s0 < 0) return kUnreached;
+  value_[static_cast<std::size_t>(s0)] = kStartScore;
+  ValueLabels labels{value_.data(), keep_back ? &back_[0] : nullptr};
+  const std::size_t frontier = sweep(labels, bar);
   written_end_ = static_cast<std::size_t>(base_[frontier + 1]);
-  const std::int64_t e = at(last, x0 + m_);
+  const std::int64_t e = at(lower_.size() - 1, x0 + m_);
   return e < 0 ? kUnreached : value_[static_cast<std::size_t>(e)];
+}
+
+// The starts after the first rarely beat it, but each of their solves
+// sweeps most of the ring before it dies (on nazca_monkey.dat 11 of them
+// took 4.2 s after the first's 1.0 s): one sweep over all of them at once
+// tells which can beat `bar`, and only those are solved. A start that
+// cannot beat the first cannot beat a better one either, so run keeps the
+// same best start and band.
+std::vector<bool> RingBand::starts_beating(const std::vector<std::int64_t>& starts, float bar) {
+  std::vector<bool> can(starts.size(), false);
+  const auto n_states = static_cast<std::size_t>(base_.back());
+  const std::size_t last = lower_.size() - 1;
+  constexpr std::size_t kBits = 16;
+  for (std::size_t from = 0; from < starts.size(); from += kBits) {
+    const std::size_t to = std::min(starts.size(), from + kBits);
+    std::vector<std::uint16_t> mask(n_states, 0);
+    bool any = false;
+    for (std::size_t j = from; j < to; ++j)
+      if (starts[j] >= lo_[0] && starts[j] <= hi_[0]) {
+        mask[static_cast<std::size_t>(state(0, starts[j]))] |= static_cast<std::uint16_t>(1u << (j - from));
+        any = true;
+      }
+    if (!any) continue;
+    StartLabels labels{mask.data(), bar};
+    sweep(labels, bar);
+    for (std::size_t j = from; j < to; ++j) {
+      const std::int64_t end = starts[j] + m_;
+      if (end >= lo_[last] && end <= hi_[last] &&
+          ((mask[static_cast<std::size_t>(state(last, end))] >> (j - from)) & 1u) != 0)
+        can[j] = true;
+    }
+  }
+  return can;
 }
 
 BandResult RingBand::reconstruct(std::int64_t x0) {
@@ -1598,6 +1753,7 @@ BandResult RingBand::run() {
     const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
     rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
   }
+  build_upper_blocks();
   // Start states: the upper points nearest the start vertex's ring position.
   std::vector<std::int64_t> starts;
   for (std::int64_t x = lo_[0]; x <= hi_[0]; ++x)
@@ -1624,13 +1780,24 @@ BandResult RingBand::run() {
           : kUnreached;
   for (const float bar : {first_bar, kUnreached}) {
     best = bar;
-    for (std::int64_t x0 : starts) {
-      const bool first = x0 == starts.front();
-      const float s = solve(x0, first, best);
+    if (starts.empty()) break;
+    const float s0 = solve(starts.front(), true, best);
+    if (s0 > best) {
+      best = s0;
+      best_x = starts.front();
+      back_of_best = true;
+    }
+    const std::vector<std::int64_t> others(starts.begin() + 1, starts.end());
+    const std::vector<bool> can = !opt_.screen_starts ? std::vector<bool>(others.size(), true)
+                                  : others.empty()    ? std::vector<bool>()
+                                                      : starts_beating(others, best);
+    for (std::size_t j = 0; j < others.size(); ++j) {
+      if (!can[j]) continue;
+      const float s = solve(others[j], false, best);
       if (s > best) {
         best = s;
-        best_x = x0;
-        back_of_best = first;
+        best_x = others[j];
+        back_of_best = false;
       }
     }
     if (best_x >= 0 || bar == kUnreached) break;

@@ -63,6 +63,10 @@ struct RingBandOptions {
   double fan_acute_above = 40.0;
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
+  // Solve only the starts after the first that one sweep over all of them
+  // finds able to beat it (ring_band.cpp, starts_beating): the same band,
+  // 3 to 4 times faster on large rings. Off only to test that sameness.
+  bool screen_starts = true;
   // The program first looks only for bands whose smallest angle (the
   // score) is above this many degrees, and again with no bar if there is
   // none: the band is the same either way, and the bar spares the states

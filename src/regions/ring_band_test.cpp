@@ -15,8 +15,10 @@
 #include "domain/valid_domain.hpp"
 #include "gen/general_gen.hpp"
 #include "geometry/triangle_quality.hpp"
+#include "io/formats.hpp"
 #include "regions/acute_cut.hpp"
 #include "regions/classify.hpp"
+#include "support/index_csv.hpp"
 #include "support/mesh_verdict.hpp"
 
 namespace nicemesh::regions {
@@ -201,5 +203,29 @@ Domain cgshop_simple_polygon_100() {
 // the rule looked at slanted edges only.
 TEST(RingBandTeeth, AxisParallelEdgeOfSlantedRing) { expect_nice_mesh(cgshop_simple_polygon_100()); }
 
+// The screen of the starts (ring_band.cpp, starts_beating) gives the bands
+// of solving every start. In Triangle's double_hex2.poly (../shared/data)
+// two later starts beat the first on ring 1 (found by logging the solves of
+// every start), so the screen must let them through: with the first start
+// alone that band differs. The other two domains have no such start (the
+// screen must then keep the first's band).
+TEST(RingBandStarts, ScreenKeepsTheBandsOfEveryStart) {
+  const Domain hex = io::read_domain(testdata::data_dir() + "/triangle/double_hex2.poly");
+  RingBandOptions every, first_only;
+  every.screen_starts = false;
+  first_only.starts = 1;
+  const std::vector<BandResult> hex_first = bands_and_wedges(hex, first_only);
+  const std::vector<BandResult> hex_screened = bands_and_wedges(hex, RingBandOptions{});
+  ASSERT_GT(hex_screened.size(), 1u);
+  EXPECT_NE(hex_screened[1].triangles, hex_first[1].triangles)
+      << "no later start wins: the test lost its case";
+  for (const Domain& d : {hex, capital_a(), cgshop_simple_polygon_60()}) {
+    const std::vector<BandResult> screened = bands_and_wedges(d, RingBandOptions{});
+    const std::vector<BandResult> solved = bands_and_wedges(d, every);
+    ASSERT_EQ(screened.size(), solved.size());
+    for (std::size_t r = 0; r < screened.size(); ++r)
+      EXPECT_EQ(screened[r].triangles, solved[r].triangles) << "ring " << r;
+  }
+}
 }  // namespace
 }  // namespace nicemesh::regions
