@@ -155,11 +155,26 @@ class Classifier {
   // false if there were none.
   bool split_all(const std::vector<std::uint32_t>& cells) {
     if (cells.empty()) return false;
+    const auto before = static_cast<std::uint32_t>(qt_.cells().size());
     for (std::uint32_t c : cells)
       if (qt_.is_leaf(c)) ft_.split(c);
     ft_.refine();
+    forget_neighbourhoods(before);
     return true;
   }
+  // The band leaf tests of run that look at a leaf's neighbours (the band
+  // leaf coarser than the interior behind it, the tooth's trigger) are kept
+  // per leaf, since a crawl of tooth generations takes a thousand rounds
+  // over the same leaves (square_with_crack.txt: 1,554 rounds of 87,616
+  // leaves, two thirds of its time in the neighbour searches). A leaf's
+  // neighbours change only where cells are split, and then it touches one
+  // of the new leaves: those new leaves and every leaf beside or beyond a
+  // corner of one forget their tests. The rest keep answers that a fresh
+  // test would give again (the tests read only the neighbours' levels,
+  // per-cell facts and tooth generations, which are fixed once a cell
+  // exists), so the rounds split the same cells in the same order.
+  void forget_neighbourhoods(std::uint32_t first_new);
+  void for_each_neighbour(std::uint32_t c, auto visit);
   int side_away_from_boundary(std::uint32_t c);
   int compute_side_away_from_boundary(std::uint32_t c) const;
   void stair_edges(std::vector<StairEdge>& out);
@@ -195,6 +210,12 @@ class Classifier {
   // Per cell, -1 until computed: in_domain, tooth_candidate, and
   // side_away_from_boundary (-2 until computed).
   std::vector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
+  // Per cell, -1 until computed (again after forget_neighbourhoods): is the
+  // band leaf coarser than an interior leaf behind it; the generation of
+  // the finer interior neighbour that makes it a tooth (kToothGenerations:
+  // none).
+  std::vector<std::int8_t> coarse_behind_;
+  std::vector<std::int32_t> tooth_trigger_;
   std::vector<std::uint8_t> reflex_;
   std::vector<std::uint8_t> corner_extends_;     // per vertex: reflex, below corner_extension_below_deg
   std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides
@@ -209,6 +230,38 @@ int Classifier::side_away_from_boundary(std::uint32_t c) {
   // point (by the dominant axis of that direction), or -1 if none is near.
   if (away_side_[c] == -2) away_side_[c] = static_cast<std::int8_t>(compute_side_away_from_boundary(c));
   return away_side_[c];
+}
+
+// The leaves beside c (its four sides) and beyond its four corners (the
+// leaf holding the point g/8 past each corner; balance is strong, so that
+// leaf touches the corner).
+void Classifier::for_each_neighbour(std::uint32_t c, auto visit) {
+  for (int s = 0; s < 4; ++s) {
+    qt_.side_neighbours(c, s, nb_);
+    for (std::uint32_t n : nb_) visit(n);
+  }
+  const CellKey& kc = qt_.cells()[c].key;
+  for (int q = 0; q < 4; ++q) {
+    const CellKey corner{(q & 1) != 0 ? 8 * kc.i + 9 : 8 * kc.i - 1,
+                         (q >> 1) != 0 ? 8 * kc.j + 9 : 8 * kc.j - 1, kc.level + 3};
+    if (quadtree::in_root(corner)) visit(qt_.leaf_at_corner(c, corner));
+  }
+}
+
+void Classifier::forget_neighbourhoods(std::uint32_t first_new) {
+  const std::size_t n = qt_.cells().size();
+  coarse_behind_.resize(n, -1);
+  tooth_trigger_.resize(n, -1);
+  std::vector<std::uint32_t> around;
+  for (auto c = first_new; c < n; ++c) {
+    if (!qt_.is_leaf(c)) continue;
+    around.push_back(c);
+    for_each_neighbour(c, [&](std::uint32_t m) { around.push_back(m); });
+  }
+  for (std::uint32_t m : around) {
+    coarse_behind_[m] = -1;
+    tooth_trigger_[m] = -1;
+  }
 }
 
 int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
@@ -248,6 +301,8 @@ void Classifier::classify_leaves() {
   raw_interior_.resize(qt_.cells().size(), -1);
   in_domain_.resize(qt_.cells().size(), -1);
   tooth_candidate_.resize(qt_.cells().size(), -1);
+  coarse_behind_.resize(qt_.cells().size(), -1);
+  tooth_trigger_.resize(qt_.cells().size(), -1);
   away_side_.resize(qt_.cells().size(), -2);
   for (std::uint32_t c : leaves_) {
     if (raw_interior_[c] >= 0) {
@@ -500,15 +555,17 @@ Classification Classifier::run() {
       std::vector<std::uint32_t> coarse;
       for (std::uint32_t c : leaves_) {
         if (interior_[c] || !in_domain(c)) continue;
-        const int behind = side_away_from_boundary(c);
-        if (behind < 0) continue;
-        qt_.side_neighbours(c, behind, nb_);
-        const std::uint32_t level = qt_.cells()[c].key.level;
-        for (std::uint32_t n : nb_)
-          if (interior_[n] && qt_.cells()[n].key.level > level) {
-            coarse.push_back(c);
-            break;
+        if (coarse_behind_[c] < 0) {
+          coarse_behind_[c] = 0;
+          const int behind = side_away_from_boundary(c);
+          if (behind >= 0) {
+            qt_.side_neighbours(c, behind, nb_);
+            const std::uint32_t level = qt_.cells()[c].key.level;
+            for (std::uint32_t n : nb_)
+              if (interior_[n] && qt_.cells()[n].key.level > level) coarse_behind_[c] = 1;
           }
+        }
+        if (coarse_behind_[c] != 0) coarse.push_back(c);
       }
       if (split_all(coarse)) continue;
     }
@@ -536,31 +593,21 @@ Classification Classifier::run() {
       std::vector<std::pair<std::uint32_t, int>> teeth;  // cell, generation of its trigger
       for (std::uint32_t c : leaves_) {
         if (interior_[c] || !in_domain(c) || !tooth_candidate(c)) continue;
-        const std::uint32_t level = qt_.cells()[c].key.level;
-        int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
-        auto finer_interior = [&](std::uint32_t nbr) {
-          if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
-            trigger = std::min(trigger, tooth_generation(nbr));
-        };
-        for (int s = 0; s < 4; ++s) {
-          qt_.side_neighbours(c, s, nb_);
-          for (std::uint32_t nbr : nb_) finer_interior(nbr);
+        if (tooth_trigger_[c] < 0) {
+          const std::uint32_t level = qt_.cells()[c].key.level;
+          int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
+          // Beside c, and beyond a corner: a finer interior leaf that touches
+          // only a corner counts too, since the staircase then turns at
+          // that corner, a convex corner of the interior close to the ring,
+          // beside the coarse band cell (on circles of 5,000 vertices the
+          // band there had angles of 14 degrees; tests/smooth_rings_test.cpp).
+          for_each_neighbour(c, [&](std::uint32_t nbr) {
+            if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
+              trigger = std::min(trigger, tooth_generation(nbr));
+          });
+          tooth_trigger_[c] = trigger;
         }
-        // A finer interior leaf that touches only a corner counts too: the
-        // staircase then turns at that corner, a convex corner of the
-        // interior close to the ring, beside the coarse band cell (on
-        // circles of 5,000 vertices the band there had angles of 14
-        // degrees; tests/smooth_rings_test.cpp). Balance is strong (across
-        // corners too), so a leaf beyond a corner is at least g/2 and the
-        // one holding the point g/8 past the corner touches it.
-        // (That point is the lower-left corner of a cell three levels
-        // down, found from c rather than from the root.)
-        const CellKey& kc = qt_.cells()[c].key;
-        for (int q = 0; q < 4; ++q) {
-          const CellKey corner{(q & 1) != 0 ? 8 * kc.i + 9 : 8 * kc.i - 1,
-                               (q >> 1) != 0 ? 8 * kc.j + 9 : 8 * kc.j - 1, kc.level + 3};
-          if (quadtree::in_root(corner)) finer_interior(qt_.leaf_at_corner(c, corner));
-        }
+        const int trigger = tooth_trigger_[c];
         if (trigger < kToothGenerations) teeth.push_back({c, trigger});
       }
       std::vector<std::uint32_t> cells;
