@@ -64,8 +64,9 @@ struct RingBandOptions {
   // Start states (cuts of the cyclic program) tried.
   int starts = 12;
   // Solve only the starts after the first that one sweep over all of them
-  // finds able to beat it (ring_band.cpp, starts_beating): the same band,
-  // 3 to 4 times faster on large rings. Off only to test that sameness.
+  // finds able to beat it (ring_band.cpp, starts_beating): the same band
+  // (on nazca_monkey.dat the 11 later solves, 4.2 s, become one sweep of
+  // about 0.6 s). Off only to test that sameness.
   bool screen_starts = true;
   // The program first looks only for bands whose smallest angle (the
   // score) is above this many degrees, and again with no bar if there is
