@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -141,6 +142,13 @@ class Classifier {
   // at its own size.
   bool tooth_candidate(std::uint32_t c);
   void classify_leaves();
+  bool raw_interior(std::uint32_t c);
+  bool coarse_behind(std::uint32_t c);
+  int tooth_trigger(std::uint32_t c);
+  bool coarse_beside_vertex(std::uint32_t c);
+  // Brings the split sets up to date: for every leaf (all) or for the
+  // leaves forget_neighbourhoods listed since the last call.
+  void update_split_sets(bool all);
   // The tooth generation of a cell: that of its nearest split-tooth child
   // ancestor (itself included), so that cells a later balance split out of
   // a tooth's child keep its generation; 0 if none.
@@ -222,6 +230,16 @@ class Classifier {
   std::vector<bool> general_ring_;               // per ring: meshed by the general band program
   std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
+  // See classify_leaves: the cell count when leaves_ was last brought up to
+  // date, and whether interior_ must be rebuilt from the raw classification.
+  std::uint32_t cells_seen_ = 0;
+  bool reclassify_all_ = true;
+  // The leaves that the first three stages of run would split (a band leaf
+  // coarser than the interior behind it; a tooth; an interior leaf coarser
+  // than the band beside a reflex vertex), in index order, and the cells
+  // whose tests may have changed since they were last looked at.
+  std::set<std::uint32_t> coarse_leaves_, tooth_leaves_, vertex_coarse_leaves_;
+  std::vector<std::uint32_t> dirty_;
   std::vector<std::uint32_t> nb_;
 };
 
@@ -262,6 +280,13 @@ void Classifier::forget_neighbourhoods(std::uint32_t first_new) {
     coarse_behind_[m] = -1;
     tooth_trigger_[m] = -1;
   }
+  // The split sets look again at those, and at the split cells (which are
+  // no longer leaves).
+  dirty_.insert(dirty_.end(), around.begin(), around.end());
+  for (auto c = first_new; c < n; ++c) {
+    const std::int64_t p = qt_.parent(c);
+    if (p >= 0) dirty_.push_back(static_cast<std::uint32_t>(p));
+  }
 }
 
 int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
@@ -283,32 +308,9 @@ int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
   return vy > 0 ? quadtree::kBottom : quadtree::kTop;
 }
 
-void Classifier::classify_leaves() {
-  const auto& b = ft_.boundary();
-  if (reflex_.empty()) {
-    reflex_.assign(b.vertices.size(), 0);
-    corner_extends_.assign(b.vertices.size(), 0);
-    for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
-      reflex_[v] = geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
-                                      b.vertices[b.edges[b.next_edge[v]].b]) < 0;
-      corner_extends_[v] = reflex_[v] && b.interior_angle_deg(v) < opt_.corner_extension_below_deg;
-    }
-  }
-  leaves_ = qt_.leaves();
-  interior_.assign(qt_.cells().size(), 0);
-  // A cell's raw classification depends on the cell and the boundary only;
-  // the classification rounds (every split starts one) reuse it.
-  raw_interior_.resize(qt_.cells().size(), -1);
-  in_domain_.resize(qt_.cells().size(), -1);
-  tooth_candidate_.resize(qt_.cells().size(), -1);
-  coarse_behind_.resize(qt_.cells().size(), -1);
-  tooth_trigger_.resize(qt_.cells().size(), -1);
-  away_side_.resize(qt_.cells().size(), -2);
-  for (std::uint32_t c : leaves_) {
-    if (raw_interior_[c] >= 0) {
-      interior_[c] = static_cast<std::uint8_t>(raw_interior_[c]);
-      continue;
-    }
+bool Classifier::raw_interior(std::uint32_t c) {
+  return cached(raw_interior_, c, [&] {
+    const auto& b = ft_.boundary();
     const auto& k = qt_.cells()[c].key;
     const double g = qt_.size(k);
     bool in = ft_.centre_status(c) == CentreStatus::inside &&
@@ -345,9 +347,55 @@ void Classifier::classify_leaves() {
           in = false;
       }
     }
-    interior_[c] = in;
-    raw_interior_[c] = in ? 1 : 0;
+    return in;
+  });
+}
+
+void Classifier::classify_leaves() {
+  const auto& b = ft_.boundary();
+  if (reflex_.empty()) {
+    reflex_.assign(b.vertices.size(), 0);
+    corner_extends_.assign(b.vertices.size(), 0);
+    for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
+      reflex_[v] = geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
+                                      b.vertices[b.edges[b.next_edge[v]].b]) < 0;
+      corner_extends_[v] = reflex_[v] && b.interior_angle_deg(v) < opt_.corner_extension_below_deg;
+    }
   }
+  const std::size_t n = qt_.cells().size();
+  // A cell's raw classification depends on the cell and the boundary only;
+  // the classification rounds (every split starts one) reuse it.
+  raw_interior_.resize(n, -1);
+  in_domain_.resize(n, -1);
+  tooth_candidate_.resize(n, -1);
+  coarse_behind_.resize(n, -1);
+  tooth_trigger_.resize(n, -1);
+  away_side_.resize(n, -2);
+  // interior_: the raw classification of the leaves, 0 elsewhere. Unless
+  // the staircase stage changed it since (reclassify_all_), it is brought
+  // up to date from the last round's: the cells made since (indices from
+  // cells_seen_ on) get theirs, the leaves they were split from 0. A crawl
+  // of tooth generations takes a thousand rounds (comb 1148 of the long
+  // run: 2,544 rounds of up to 420,000 leaves), and looking at every leaf
+  // in each round took half of its time; the split sets of the first three
+  // stages are kept the same way (update_split_sets). leaves_ is the list
+  // of leaves (index order) only where this rebuilt it; the staircase
+  // stage lists them again.
+  if (reclassify_all_) {
+    leaves_ = qt_.leaves();
+    interior_.assign(n, 0);
+    for (std::uint32_t c : leaves_) interior_[c] = raw_interior(c) ? 1 : 0;
+  } else {
+    interior_.resize(n, 0);
+    for (auto c = cells_seen_; c < n; ++c) {
+      const std::int64_t p = qt_.parent(c);
+      if (p >= 0 && p < cells_seen_) interior_[static_cast<std::size_t>(p)] = 0;  // a leaf until split
+      if (qt_.is_leaf(c)) interior_[c] = raw_interior(c) ? 1 : 0;
+    }
+  }
+  cells_seen_ = static_cast<std::uint32_t>(n);
+  update_split_sets(reclassify_all_);
+  reclassify_all_ = false;
 }
 
 void Classifier::stair_edges(std::vector<StairEdge>& out) {
@@ -542,6 +590,89 @@ bool Classifier::tooth_candidate(std::uint32_t c) {
   });
 }
 
+// The split tests of run's first three stages, for one leaf (see
+// update_split_sets): the first two are kept per cell until
+// forget_neighbourhoods.
+bool Classifier::coarse_behind(std::uint32_t c) {
+  if (coarse_behind_[c] < 0) {
+    coarse_behind_[c] = 0;
+    const int behind = side_away_from_boundary(c);
+    if (behind >= 0) {
+      qt_.side_neighbours(c, behind, nb_);
+      const std::uint32_t level = qt_.cells()[c].key.level;
+      for (std::uint32_t n : nb_)
+        if (interior_[n] && qt_.cells()[n].key.level > level) coarse_behind_[c] = 1;
+    }
+  }
+  return coarse_behind_[c] != 0;
+}
+
+int Classifier::tooth_trigger(std::uint32_t c) {
+  if (tooth_trigger_[c] < 0) {
+    const std::uint32_t level = qt_.cells()[c].key.level;
+    int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
+    // Beside c, and beyond a corner: a finer interior leaf that touches
+    // only a corner counts too, since the staircase then turns at that
+    // corner, a convex corner of the interior close to the ring, beside the
+    // coarse band cell (on circles of 5,000 vertices the band there had
+    // angles of 14 degrees; tests/smooth_rings_test.cpp).
+    for_each_neighbour(c, [&](std::uint32_t nbr) {
+      if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
+        trigger = std::min(trigger, tooth_generation(nbr));
+    });
+    tooth_trigger_[c] = trigger;
+  }
+  return tooth_trigger_[c];
+}
+
+bool Classifier::coarse_beside_vertex(std::uint32_t c) {
+  const auto& bd = ft_.boundary();
+  const std::uint32_t level = qt_.cells()[c].key.level;
+  double band_size = 0;
+  for (int s = 0; s < 4 && band_size == 0; ++s) {
+    qt_.side_neighbours(c, s, nb_);
+    for (std::uint32_t nbr : nb_)
+      if (!interior_[nbr] && qt_.cells()[nbr].key.level > level) band_size = qt_.size(qt_.cells()[nbr].key);
+  }
+  if (band_size == 0) return false;
+  const Point lo = qt_.lower_left(qt_.cells()[c].key);
+  const double g = qt_.size(qt_.cells()[c].key);
+  for (std::uint32_t v : ft_.vertices_near(c)) {
+    const Point& p = bd.vertices[v];
+    const int turn = geometry::orient2d(bd.vertices[bd.edges[bd.prev_edge[v]].a], p,
+                                        bd.vertices[bd.edges[bd.next_edge[v]].b]);
+    if (turn > 0) continue;
+    const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+    const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+    if (std::max(dx, dy) < 3 * band_size) return true;
+  }
+  return false;
+}
+
+void Classifier::update_split_sets(bool all) {
+  auto consider = [&](std::uint32_t c) {
+    coarse_leaves_.erase(c);
+    tooth_leaves_.erase(c);
+    vertex_coarse_leaves_.erase(c);
+    if (!qt_.is_leaf(c)) return;
+    if (!interior_[c] && in_domain(c)) {
+      if (coarse_behind(c)) coarse_leaves_.insert(c);
+      if (tooth_candidate(c) && tooth_trigger(c) < kToothGenerations) tooth_leaves_.insert(c);
+    }
+    if (interior_[c] && !ft_.vertices_near(c).empty() && coarse_beside_vertex(c))
+      vertex_coarse_leaves_.insert(c);
+  };
+  if (all) {
+    coarse_leaves_.clear();
+    tooth_leaves_.clear();
+    vertex_coarse_leaves_.clear();
+    for (std::uint32_t c : leaves_) consider(c);
+  } else {
+    for (std::uint32_t c : dirty_) consider(c);
+  }
+  dirty_.clear();
+}
+
 Classification Classifier::run() {
   const auto& boundary = ft_.boundary();
   for (int round = 0; round < kMaxRounds; ++round) {
@@ -552,21 +683,7 @@ Classification Classifier::run() {
     // (Only "behind", not beside: beside is a step of the staircase, and
     // splitting there would spread the small size along the whole edge.)
     {
-      std::vector<std::uint32_t> coarse;
-      for (std::uint32_t c : leaves_) {
-        if (interior_[c] || !in_domain(c)) continue;
-        if (coarse_behind_[c] < 0) {
-          coarse_behind_[c] = 0;
-          const int behind = side_away_from_boundary(c);
-          if (behind >= 0) {
-            qt_.side_neighbours(c, behind, nb_);
-            const std::uint32_t level = qt_.cells()[c].key.level;
-            for (std::uint32_t n : nb_)
-              if (interior_[n] && qt_.cells()[n].key.level > level) coarse_behind_[c] = 1;
-          }
-        }
-        if (coarse_behind_[c] != 0) coarse.push_back(c);
-      }
+      const std::vector<std::uint32_t> coarse(coarse_leaves_.begin(), coarse_leaves_.end());
       if (split_all(coarse)) continue;
     }
     // Near slanted edges the staircase must not step away from the ring
@@ -591,25 +708,7 @@ Classification Classifier::run() {
     // leaves there keeps those counts but loses a census case.
     {
       std::vector<std::pair<std::uint32_t, int>> teeth;  // cell, generation of its trigger
-      for (std::uint32_t c : leaves_) {
-        if (interior_[c] || !in_domain(c) || !tooth_candidate(c)) continue;
-        if (tooth_trigger_[c] < 0) {
-          const std::uint32_t level = qt_.cells()[c].key.level;
-          int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
-          // Beside c, and beyond a corner: a finer interior leaf that touches
-          // only a corner counts too, since the staircase then turns at
-          // that corner, a convex corner of the interior close to the ring,
-          // beside the coarse band cell (on circles of 5,000 vertices the
-          // band there had angles of 14 degrees; tests/smooth_rings_test.cpp).
-          for_each_neighbour(c, [&](std::uint32_t nbr) {
-            if (interior_[nbr] && qt_.cells()[nbr].key.level > level)
-              trigger = std::min(trigger, tooth_generation(nbr));
-          });
-          tooth_trigger_[c] = trigger;
-        }
-        const int trigger = tooth_trigger_[c];
-        if (trigger < kToothGenerations) teeth.push_back({c, trigger});
-      }
+      for (std::uint32_t c : tooth_leaves_) teeth.push_back({c, tooth_trigger(c)});
       std::vector<std::uint32_t> cells;
       for (const auto& t : teeth) cells.push_back(t.first);
       if (split_all(cells)) {
@@ -629,34 +728,7 @@ Classification Classifier::run() {
     // worst angle drops from 26.4 to 20 degrees in the census): interior
     // leaves there must not be larger than the band leaves next to them.
     {
-      std::vector<std::uint32_t> coarse;
-      const auto& bd = ft_.boundary();
-      for (std::uint32_t c : leaves_) {
-        if (!interior_[c] || ft_.vertices_near(c).empty()) continue;
-        const std::uint32_t level = qt_.cells()[c].key.level;
-        double band_size = 0;
-        for (int s = 0; s < 4 && band_size == 0; ++s) {
-          qt_.side_neighbours(c, s, nb_);
-          for (std::uint32_t nbr : nb_)
-            if (!interior_[nbr] && qt_.cells()[nbr].key.level > level)
-              band_size = qt_.size(qt_.cells()[nbr].key);
-        }
-        if (band_size == 0) continue;
-        const Point lo = qt_.lower_left(qt_.cells()[c].key);
-        const double g = qt_.size(qt_.cells()[c].key);
-        for (std::uint32_t v : ft_.vertices_near(c)) {
-          const Point& p = bd.vertices[v];
-          const int turn = geometry::orient2d(bd.vertices[bd.edges[bd.prev_edge[v]].a], p,
-                                              bd.vertices[bd.edges[bd.next_edge[v]].b]);
-          if (turn > 0) continue;
-          const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
-          const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-          if (std::max(dx, dy) < 3 * band_size) {
-            coarse.push_back(c);
-            break;
-          }
-        }
-      }
+      const std::vector<std::uint32_t> coarse(vertex_coarse_leaves_.begin(), vertex_coarse_leaves_.end());
       if (split_all(coarse)) continue;
     }
     std::vector<StairEdge> edges;
@@ -664,6 +736,8 @@ Classification Classifier::run() {
     std::vector<int> ring_loop;
     std::vector<std::uint32_t> to_split;
     bool matched = false;
+    reclassify_all_ = true;  // pinches, pockets and islands change interior_
+    leaves_ = qt_.leaves();
     for (int pass = 0; pass < 200; ++pass) {
       remove_pinches(edges, loops);
       if (match(edges, loops, ring_loop, to_split)) {
