@@ -230,8 +230,8 @@ class Classifier {
   std::vector<bool> general_ring_;               // per ring: meshed by the general band program
   std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
   std::vector<std::uint32_t> leaves_;
-  // See classify_leaves: the cell count when leaves_ was last brought up to
-  // date, and whether interior_ must be rebuilt from the raw classification.
+  // See classify_leaves: the cell count at its last call, and whether
+  // interior_ (and leaves_) must be rebuilt from the raw classification.
   std::uint32_t cells_seen_ = 0;
   bool reclassify_all_ = true;
   // The leaves that the first three stages of run would split (a band leaf
@@ -250,9 +250,11 @@ int Classifier::side_away_from_boundary(std::uint32_t c) {
   return away_side_[c];
 }
 
-// The leaves beside c (its four sides) and beyond its four corners (the
-// leaf holding the point g/8 past each corner; balance is strong, so that
-// leaf touches the corner).
+// The leaves beside c (its four sides) and beyond its four corners: balance
+// is strong (across corners too), so a leaf beyond a corner is at least
+// g/2, and the one holding the point g/8 past the corner touches it (that
+// point is the lower-left corner of a cell three levels down, found from c
+// rather than from the root).
 void Classifier::for_each_neighbour(std::uint32_t c, auto visit) {
   for (int s = 0; s < 4; ++s) {
     qt_.side_neighbours(c, s, nb_);
