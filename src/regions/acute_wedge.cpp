@@ -186,6 +186,79 @@ std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y
   return sorted;
 }
 
+// The chain plans: for each height, the interior near points that make the
+// strip's worst angle largest, found by dynamic programming along the strip.
+// The strip rule couples only neighbours: each triangle has one or two
+// near points, and two only if they are consecutive (t_k is the apex over
+// [f_k, f_k+1] and a base end under f_k and under f_k+1), so the best
+// worst cotangent left of t_k is a function of t_k alone, built from that
+// of t_k-1 (a shortest-path recursion over the strip). Each interior t_k takes one of kChainSamples evenly
+// spread positions inside its far interval. The blends above fix the shape of the near line in advance
+// (uniform, midpoints, clamped) and can miss every feasible line: with uneven far intervals a strip exists
+// only where each t_k sits near one end of its interval, and which end alternates with the gaps (the
+// star-with-holes domains 1094, 1736, 2046 and 2060 of the long property run, angles 50-60 degrees with 4 to
+// 15 intervals, had no blended strip that passed). These plans come after the blended ones, so a wedge that
+// the blends could mesh is meshed as before (and the census, which the blends pass, does not see them).
+constexpr int kChainSamples = 64;
+
+StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& legs, double h) {
+  const std::size_t n = far.size() - 1;
+  const double y_near = y_far - h;
+  const auto position = [&](std::size_t k, int i) {
+    if (k == 0) return -y_near * legs.left;
+    if (k == n - 1) return y_near * legs.right;
+    return far[k] + (far[k + 1] - far[k]) * (i + 0.5) / kChainSamples;
+  };
+  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : kChainSamples; };
+  // worst[i]: the best worst cotangent of the triangles left of t_k at its
+  // i-th position (those over [f_j, f_j+1] for j <= k and under f_j for
+  // j <= k); from[k][i]: t_k-1's position there.
+  std::vector<double> worst{strip_triangle_cot(far[0], far[1], position(0, 0), h)}, next;
+  std::vector<std::vector<int>> from(n);
+  for (std::size_t k = 1; k < n; ++k) {
+    next.assign(static_cast<std::size_t>(samples(k)), kInfeasible);
+    from[k].assign(next.size(), -1);
+    for (int i = 0; i < samples(k); ++i) {
+      const double t = position(k, i);
+      const double own = strip_triangle_cot(far[k], far[k + 1], t, h);
+      if (own == kInfeasible) continue;
+      for (int j = 0; j < samples(k - 1); ++j) {
+        if (worst[static_cast<std::size_t>(j)] == kInfeasible) continue;
+        const double c = std::max(
+            {own, worst[static_cast<std::size_t>(j)], strip_triangle_cot(position(k - 1, j), t, far[k], h)});
+        if (c < next[static_cast<std::size_t>(i)]) {
+          next[static_cast<std::size_t>(i)] = c;
+          from[k][static_cast<std::size_t>(i)] = j;
+        }
+      }
+    }
+    worst.swap(next);
+  }
+  StripPlan plan;
+  plan.cot = worst[0];
+  if (plan.cot == kInfeasible) return plan;
+  plan.h = h;
+  plan.near.resize(n);
+  int i = 0;
+  for (std::size_t k = n - 1;; --k) {
+    plan.near[k] = position(k, i);
+    if (k == 0) break;
+    i = from[k][static_cast<std::size_t>(i)];
+  }
+  return plan;
+}
+
+// The feasible chain plans over the height grid, best first.
+std::vector<StripPlan> chain_strips(const std::vector<double>& far, double y_far, const Legs& legs) {
+  std::vector<StripPlan> plans;
+  for (const double h : strip_heights(far, y_far, legs, 48)) {
+    StripPlan plan = chain_strip(far, y_far, legs, h);
+    if (plan.cot != kInfeasible) plans.push_back(std::move(plan));
+  }
+  std::sort(plans.begin(), plans.end(), [](const StripPlan& a, const StripPlan& b) { return a.cot < b.cot; });
+  return plans;
+}
+
 double dot(const Point& a, const Point& b) { return a.x * b.x + a.y * b.y; }
 Point minus(const Point& a, const Point& b) { return {a.x - b.x, a.y - b.y}; }
 
@@ -239,9 +312,10 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
   AcuteWedge out;
   std::vector<Point> near_world;
   std::vector<std::array<Point, 3>> strip;
+  bool chained = false;
   while (far.size() > 2) {
     const std::size_t n = far.size() - 1;
-    const std::vector<StripPlan> plans = candidate_strips(far, y_far, legs);
+    std::vector<StripPlan> plans;
     // Realizes a plan with the leg points found with the given shift; true
     // if every strip triangle is nice on the final doubles (and, when asked,
     // both leg points are exactly on the legs).
@@ -274,20 +348,27 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
         return geometry::nice_triangle(t[0], t[1], t[2]);
       });
     };
-    // Exact leg points first (a point off the input segment is a defect the
-    // checker has to tolerate), then rounded ones.
+    // The first plan of the list that passes, exact leg points first (a
+    // point off the input segment is a defect the checker has to tolerate),
+    // then rounded ones; the strip and leg points are left as realized.
+    const auto first_passing = [&](const std::vector<StripPlan>& list) -> const StripPlan* {
+      for (const StripPlan& plan : list)
+        for (const double shift : kLegShifts)
+          if (realize(plan, shift, true)) return &plan;
+      for (const StripPlan& plan : list)
+        if (realize(plan, kLegShifts[0], false)) return &plan;
+      return nullptr;
+    };
+    // The blended plans first; where none passes, the chain plans, which
+    // then go first for the rest of the wedge (the blends' near lines lead
+    // back into the uneven spacing that stopped them: 21.7 instead of 24.9
+    // degrees on the 15 intervals of AcuteWedge.BandPointsThatNoBlendFits).
     const StripPlan* chosen = nullptr;
-    for (const StripPlan& plan : plans) {
-      for (const double shift : kLegShifts) {
-        if (realize(plan, shift, true)) {
-          chosen = &plan;
-          break;
-        }
-      }
-      if (chosen) break;
-    }
-    for (std::size_t i = 0; i < plans.size() && !chosen; ++i) {
-      if (realize(plans[i], kLegShifts[0], false)) chosen = &plans[i];
+    for (int attempt = 0; attempt < 2 && !chosen; ++attempt) {
+      const bool chain = (attempt == 0) == chained;
+      plans = chain ? chain_strips(far, y_far, legs) : candidate_strips(far, y_far, legs);
+      chosen = first_passing(plans);
+      chained = chained || (chain && chosen);
     }
     if (!chosen) return failed;
     out.exact_on_legs = out.exact_on_legs && legs_exact;

@@ -26,7 +26,12 @@
 // from strip to strip, 26 degrees instead of 34 at small theta, m = 8).
 // Cotangents rank the candidates; the chosen strip must pass the exact
 // test (geometry::nice_triangle) on its final doubles, else the next one
-// is tried. Planning keeps right angles 1e-7 of h away from obtuse.
+// is tried. Where no blended strip passes (uneven band points on AB), the
+// chain plans are tried: at each height, the interior near points chosen
+// by dynamic programming along the strip among 64 positions per far
+// interval, maximizing the strip's smallest angle; once used, they go
+// first for the rest of the wedge. Planning keeps right angles 1e-7 of h
+// away from obtuse.
 #pragma once
 
 #include <array>

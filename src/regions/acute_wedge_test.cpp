@@ -365,6 +365,61 @@ TEST(AcuteWedge, UnevenBandPointsOnAB) {
   EXPECT_GE(w.min_angle_off_apex, 24.0);
 }
 
+// Cuts whose band points on AB leave no blended strip (uneven intervals,
+// 0.4 to 2 times the mean, at angles of 50 to 60 degrees): the long
+// property run refused these star-with-holes domains with "could not mesh
+// the cut v A B" until the chain plans (acute_wedge.cpp, chain_strip). The
+// points are the engine's, written with 17 digits; the wedges now keep
+// 24.93, 28.48 and 30.55 degrees (without the chain plans all three fail).
+// Star with holes 1823's cut (9 intervals, 1.48 and 0.37 times the mean at
+// the ends, 59.96 degrees) is still refused: a strip between parallel
+// lines needs end gaps g_0 <= h (l + 1 / l) and g_n >= l h, l = tan(theta
+// / 2), so no height fits an end ratio above 1 + 1 / l^2 = 4.0.
+TEST(AcuteWedge, BandPointsThatNoBlendFits) {
+  const std::vector<WedgeInput> cases{
+      // star_holes 1094 (scale 1e-6, 50.76 degrees, 15 intervals)
+      {{2.27346757697625e-06, 4.3433713833665005e-05},
+       {{2.0118526311895892e-06, 4.3040769620233721e-05},
+        {2.006653372027911e-06, 4.3049434255633372e-05},
+        {1.9976995922343479e-06, 4.3064355850219727e-05},
+        {1.9842873142878524e-06, 4.3086707592010498e-05},
+        {1.9749925488105544e-06, 4.3102197443830086e-05},
+        {1.9638160358164538e-06, 4.3120823253223683e-05},
+        {1.9554336510708782e-06, 4.3134792610268879e-05},
+        {1.9470512663253026e-06, 4.3148761967314075e-05},
+        {1.9371509552001953e-06, 4.3165260969109255e-05},
+        {1.9261674431863706e-06, 4.3183565139770508e-05},
+        {1.908284405924376e-06, 4.3213367462158203e-05},
+        {1.879992188360698e-06, 4.3260516823675642e-05},
+        {1.858069613875556e-06, 4.3297051089237057e-05},
+        {1.8367522568763987e-06, 4.3332576751708984e-05},
+        {1.8188692196144044e-06, 4.336237907409668e-05},
+        {1.8036429052440665e-06, 4.3387753932013326e-05}}},
+      // star_holes 2046 (no transform, 59.74 degrees, 5 intervals)
+      {{-11.325680681272679, 10.656372307833522},
+       {{-11.070893777887202, 10.975590751381459},
+        {-11.059004424460046, 10.945464132487368},
+        {-11.031196027572717, 10.875},
+        {-10.981865261859546, 10.75},
+        {-10.95162536029023, 10.67337463970977},
+        {-10.921559193279107, 10.597189508138079}}},
+      // star_holes 2060 (scale 1e-6, 58.26 degrees, 4 intervals)
+      {{2.2552700511287297e-05, 2.9091035749048544e-05},
+       {{2.2580765079890132e-05, 2.8521673466823755e-05},
+        {2.252220255591776e-05, 2.8550624847412109e-05},
+        {2.2384941211358053e-05, 2.8618482329584363e-05},
+        {2.2172927856445312e-05, 2.8723294740517819e-05},
+        {2.2083274216996256e-05, 2.8767616543281057e-05}}},
+  };
+  for (const WedgeInput& in : cases) {
+    const AcuteWedge w = acute_vertex_wedge(in.v, in.ab);
+    std::printf("band points at (%g, %g), %zu intervals: %.3f\n", in.v.x, in.v.y, in.ab.size() - 1,
+                w.min_angle_off_apex);
+    EXPECT_EQ(check_wedge(in, w, false), "") << in.ab.size() - 1 << " intervals";
+    EXPECT_GE(w.min_angle_off_apex, 24.0) << in.ab.size() - 1 << " intervals";
+  }
+}
+
 // Both orientations of (v, A, B) give mirrored meshes of the same quality.
 TEST(AcuteWedge, MirroredInputGivesSameQuality) {
   std::mt19937_64 rng(7);

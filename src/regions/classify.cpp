@@ -70,8 +70,12 @@ static_assert(kToothGenerations < 65535,
 // before giving up. The tooth rule refines one generation per round, so a
 // crawl of kToothGenerations generations along a thin part takes several
 // hundred rounds (the census's 1-degree vertex needed more than 400 with
-// 120 generations); 2,000 -> 6,000 with 1,000 generations.
-constexpr int kMaxRounds = 6000;
+// 120 generations); 2,000 -> 6,000 with 1,000 generations; 6,000 ->
+// 20,000 once the rounds became incremental (a round of the crawl costs a
+// few hundred microseconds): slits 1205 and 1962 and comb 1380 of the long
+// property run (seeds 1000-2428) mesh after 6,850, 7,678 and 7,315 rounds
+// (2.8, 3.5 and 5.8 s; 357,000 to 505,000 triangles).
+constexpr int kMaxRounds = 20000;
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;

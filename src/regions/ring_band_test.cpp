@@ -156,16 +156,18 @@ TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
 
 // Without the end clearance on the cut A B the band puts a point close to
 // A or B beside much longer intervals (the projection of a staircase
-// vertex), and no strip of the wedge below A B is non-obtuse at both ends.
-// With it the wedge is found and the whole mesh passes the checker. (Until
-// the teeth that the ring crosses, simple-polygon_150_743d6b9c's 59.8
-// degree vertex was such a place, with 3.3 beside 7 to 14.)
-TEST(RingBandCutEnds, AcuteCutNeedsEndClearance) {
+// vertex), and no blended strip of the wedge below A B is non-obtuse at
+// both ends (acute_wedge.hpp); until the chain plans, that was a refusal.
+// Now the chain plans mesh that wedge, and the bands and wedges keep 27.53
+// degrees with or without the clearance. (Until the teeth that the ring
+// crosses, simple-polygon_150_743d6b9c's 59.8 degree vertex was such a
+// place, with 3.3 beside 7 to 14.)
+TEST(RingBandCutEnds, ChainPlansMeshTheCutWithoutEndClearance) {
   const Domain d = cgshop_simple_polygon_60();
   RingBandOptions without;
   without.cut_end_clearance = 0;
-  EXPECT_THROW(bands_and_wedges(d, without), MeshingError);
-  EXPECT_NO_THROW(bands_and_wedges(d, RingBandOptions{}));
+  EXPECT_GE(smallest_band_angle(d, without), 27.5);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 27.5);
   expect_nice_mesh(d);
 }
 
