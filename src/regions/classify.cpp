@@ -10,6 +10,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 
@@ -33,7 +34,7 @@ namespace {
 // census of 611 / shared-data files that mesh, 12 generations 191 / 90 /
 // 598 / 31, 24 198 / 101 / 605 / 36, 36 198 / 110 / 606 / 38, 60 198 /
 // 116 / 606 / 40, 120 198 / 121 / 607 / 41 with 400 rounds and 198 / 121
-// / 608 / 41 with kMaxRounds (250 generations: 198 / 122 / 608 / 41). The
+// / 608 / 41 with 2,000 rounds (250 generations: 198 / 122 / 608 / 41). The
 // price is the crawl: square_with_crack.txt has 1,790 triangles with the
 // old rule, 10,208 with 60, 15,891 with 120 and 27,192 with 250; the
 // median shared-data file with slanted edges 40 % more with 60 or 120.
@@ -66,16 +67,6 @@ namespace {
 constexpr int kToothGenerations = 1000;
 static_assert(kToothGenerations < 65535,
               "tooth_generation_ stores 1 + a generation below the limit in 16 bits");
-// Classification rounds (each splits something and classifies again)
-// before giving up. The tooth rule refines one generation per round, so a
-// crawl of kToothGenerations generations along a thin part takes several
-// hundred rounds (the census's 1-degree vertex needed more than 400 with
-// 120 generations); 2,000 -> 6,000 with 1,000 generations; 6,000 ->
-// 20,000 once the rounds became incremental (a round of the crawl costs a
-// few hundred microseconds): slits 1205 and 1962 and comb 1380 of the long
-// property run (seeds 1000-2428) mesh after 6,850, 7,678 and 7,315 rounds
-// (2.8, 3.5 and 5.8 s; 357,000 to 505,000 triangles).
-constexpr int kMaxRounds = 20000;
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;
@@ -169,7 +160,10 @@ class Classifier {
     if (cells.empty()) return false;
     const auto before = static_cast<std::uint32_t>(qt_.cells().size());
     for (std::uint32_t c : cells)
-      if (qt_.is_leaf(c)) ft_.split(c);
+      if (qt_.is_leaf(c)) {
+        last_split_ = qt_.centre(qt_.cells()[c].key);
+        ft_.split(c);
+      }
     ft_.refine();
     forget_neighbourhoods(before);
     return true;
@@ -245,6 +239,8 @@ class Classifier {
   std::set<std::uint32_t> coarse_leaves_, tooth_leaves_, vertex_coarse_leaves_;
   std::vector<std::uint32_t> dirty_;
   std::vector<std::uint32_t> nb_;
+  // The centre of the cell split last (reported if the rounds run out).
+  Point last_split_{};
 };
 
 int Classifier::side_away_from_boundary(std::uint32_t c) {
@@ -681,7 +677,7 @@ void Classifier::update_split_sets(bool all) {
 
 Classification Classifier::run() {
   const auto& boundary = ft_.boundary();
-  for (int round = 0; round < kMaxRounds; ++round) {
+  for (int round = 0; round < opt_.max_rounds; ++round) {
     classify_leaves();
     // The band must not be coarser than the staircase behind it: a band
     // leaf with a smaller interior leaf on its side away from the boundary
@@ -772,8 +768,12 @@ Classification Classifier::run() {
     }
     return result;
   }
+  // Where the refinement still went on: a crawl of tooth generations along
+  // a thin part, as a rule.
   throw MeshingError("could not separate the boundary bands of the rings after " +
-                     std::to_string(kMaxRounds) + " refinement rounds");
+                         std::to_string(opt_.max_rounds) + " refinement rounds (the last cell split was at " +
+                         geometry::format_point(last_split_) + ")",
+                     last_split_);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
+#include <string>
 #include <vector>
 
 #include "domain/boundary.hpp"
@@ -153,6 +154,32 @@ TEST(RingBandSquareStep, PolygonTest02Meshes) { expect_nice_mesh(poly2tri_polygo
 TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
 
 TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
+
+// A classification that runs out of rounds says where the refinement still
+// went on: square_with_crack's tooth crawl along the slit takes about 1,550
+// rounds, so 50 stop it inside the unit square, on the crawl.
+TEST(ClassifyRounds, RunningOutNamesWhereTheRefinementWentOn) {
+  const detail::ValidDomain vd = detail::validate(square_with_crack());
+  const detail::Boundary boundary(vd);
+  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
+  tree.refine();
+  ClassifyOptions options;
+  options.max_rounds = 50;
+  try {
+    classify(tree, options);
+    FAIL() << "50 rounds were enough";
+  } catch (const MeshingError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("after 50 refinement rounds (the last cell split was at ("), std::string::npos)
+        << what;
+    EXPECT_GT(e.where().x, 0.0);
+    EXPECT_LT(e.where().x, 1.0);
+    EXPECT_GT(e.where().y, 0.0);
+    EXPECT_LT(e.where().y, 1.0);
+  }
+  options.max_rounds = ClassifyOptions{}.max_rounds;
+  EXPECT_NO_THROW(classify(tree, options));
+}
 
 // Without the end clearance on the cut A B the band puts a point close to
 // A or B beside much longer intervals (the projection of a staircase
