@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -16,7 +18,6 @@
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
 #include "geometry/triangle_quality.hpp"
-#include "util/huge_pages.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -375,9 +376,17 @@ class RingBand {
   template <class Labels>
   std::size_t sweep(Labels& labels, float bar) const;
   std::vector<bool> starts_beating(const std::vector<std::int64_t>& starts, float bar);
-  // Index of state (lower node k, upper point x) in value_ / back_; x must
-  // lie in node k's window.
-  std::int64_t state(std::size_t k, std::int64_t x) const { return base_[k] + (x - lo_[k]); }
+  // Slot of state (lower node k, upper point x) in the program's table
+  // (value_, back_row_, mask_); x must lie in node k's window.
+  std::int64_t state(std::size_t k, std::int64_t x) const { return row_start_[k] + (x - lo_[k]); }
+  // Node k's row: its first slot and its number of states.
+  std::size_t row_size(std::size_t k) const {
+    return static_cast<std::size_t>(std::max<std::int64_t>(0, hi_[k] - lo_[k] + 1));
+  }
+  // Lays the table out (see rows_), after build_lower.
+  void lay_out_rows();
+  // The back pointer that the last keep_back solve gave state (k, x).
+  Back back_of(std::size_t k, std::int64_t x) const;
   BandResult reconstruct(std::int64_t x0);
   void build_upper_blocks();
   void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
@@ -414,11 +423,30 @@ class RingBand {
   std::vector<SquareStep> square_steps_;
   std::vector<std::size_t> next_turn_;  // see find_turns
   std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
-  std::vector<std::int64_t> lo_, hi_, base_;
+  std::vector<std::int64_t> lo_, hi_;
   std::vector<std::vector<std::uint32_t>> reflex_near_;
-  std::vector<float, util::HugePageAllocator<float>> value_;
-  std::size_t written_end_ = 0;    // value_ past this index is kUnreached (see solve)
-  util::UninitArray<Back> back_;   // per state; written with every value of a keep_back solve
+  // The program's table: one row of states (the node's window of upper
+  // points) per lower node. A sweep writes only into the rows of the node it
+  // is at and of the nodes up to max_jump_ ahead (lower moves go forward,
+  // at most that far), and reads back only those, so the rows live in a
+  // ring of rows_ (a power of two above max_jump_) rows of max_row_ slots,
+  // each row cleared when its node comes within max_jump_ and retired
+  // (its back pointers and results kept) when the sweep is past it. On
+  // issue 3's 5,000-vertex disk the outer ring has 37.6 million states
+  // (2.7 million reached) in windows of up to 318 points and moves of up to
+  // 141 nodes: a ring of 256 rows instead of a table of 150 MB of values
+  // and as much of back pointers. Where the ring would not be smaller
+  // (rows_ 0), every node has its own row.
+  std::size_t rows_ = 0, max_row_ = 0, max_jump_ = 0, table_size_ = 0;
+  std::vector<std::int64_t> row_start_;  // per node: the slot of its first state
+  std::vector<float> value_;             // per slot (solve)
+  std::vector<Back> back_row_;           // per slot, where a keep_back solve wrote a value
+  std::vector<std::uint16_t> mask_;      // per slot (starts_beating)
+  // The back pointers of the states a keep_back solve reached: per node,
+  // its range of backs_, in order of x.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> back_range_;
+  std::vector<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
+  std::size_t last_reached_ = 0;   // the last node where the last solve reached a state worth >= 0
   std::vector<double> stair_pos_;  // per original staircase index
   double grid_ = 0;
   // The program's rounding allowance (see nice_up_to_rounding), a length:
@@ -904,7 +932,6 @@ void RingBand::build_lower() {
   // Windows of upper points per node, and the reflex ring vertices nearby.
   lo_.assign(lower_.size(), 0);
   hi_.assign(lower_.size(), -1);
-  base_.assign(lower_.size() + 1, 0);
   reflex_near_.assign(lower_.size(), {});
   std::vector<double> ext(static_cast<std::size_t>(4 * m_));
   for (std::int64_t x = 0; x < 4 * m_; ++x) ext[static_cast<std::size_t>(x)] = up_pos(x);
@@ -917,14 +944,10 @@ void RingBand::build_lower() {
       reflex_x.push_back(x);
   }
   for (std::size_t k = 0; k < lower_.size(); ++k) {
-    if (!has_node[k]) {
-      base_[k + 1] = base_[k];
-      continue;
-    }
+    if (!has_node[k]) continue;
     const double R = opt_.window * lower_[k].g;
     lo_[k] = std::lower_bound(ext.begin(), ext.end(), lower_[k].pos - R) - ext.begin();
     hi_[k] = (std::upper_bound(ext.begin(), ext.end(), lower_[k].pos + R) - ext.begin()) - 1;
-    base_[k + 1] = base_[k] + std::max<std::int64_t>(0, hi_[k] - lo_[k] + 1);
     // reflex_x is increasing: the ones in the window by binary search (a
     // scan of all of them per node is quadratic on a ring with many).
     for (auto it = std::lower_bound(reflex_x.begin(), reflex_x.end(), lo_[k] - 2);
@@ -945,6 +968,38 @@ void RingBand::build_lower() {
       mv.incoming = static_cast<std::int16_t>(in.size());
       in.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint16_t>(mi)});
     }
+  lay_out_rows();
+}
+
+void RingBand::lay_out_rows() {
+  const std::size_t nodes = lower_.size();
+  max_row_ = 0;
+  max_jump_ = 0;
+  std::size_t dense = 0;
+  for (std::size_t k = 0; k < nodes; ++k) {
+    max_row_ = std::max(max_row_, row_size(k));
+    dense += row_size(k);
+    for (const LowerMove& mv : lower_moves_[k]) {
+      if (mv.to <= k) throw MeshingError("internal: a lower move of the band goes backwards", lower_[k].p);
+      max_jump_ = std::max<std::size_t>(max_jump_, mv.to - k);
+    }
+  }
+  rows_ = 1;
+  while (rows_ <= max_jump_ + 1) rows_ *= 2;
+  row_start_.assign(nodes, 0);
+  if (opt_.ring_of_rows && rows_ * max_row_ < dense) {
+    for (std::size_t k = 0; k < nodes; ++k)
+      row_start_[k] = static_cast<std::int64_t>((k & (rows_ - 1)) * max_row_);
+    table_size_ = rows_ * max_row_;
+  } else {
+    rows_ = 0;
+    std::size_t next = 0;
+    for (std::size_t k = 0; k < nodes; ++k) {
+      row_start_[k] = static_cast<std::int64_t>(next);
+      next += row_size(k);
+    }
+    table_size_ = next;
+  }
 }
 
 // A square step: from staircase vertex i the staircase runs a distance a to
@@ -1325,10 +1380,20 @@ void RingBand::build_upper_blocks() {
 }
 
 // The program's labels of the states, for sweep: the best score of a path
-// from the start (and its back pointer, if kept); solve's table.
+// from the start (and its back pointer, if kept); solve's table. open and
+// retire are sweep's calls as a node's row enters and leaves the table.
 struct ValueLabels {
-  float* value;
-  Back* back;  // null: not kept
+  float* value = nullptr;
+  Back* back = nullptr;     // null: not kept
+  std::int64_t start = -1;  // slot of the start state (in node 0's row)
+  std::size_t last = 0;     // the last node
+  std::int64_t end = -1;    // slot of the end state (in the last node's row), -1: none
+  // Results, kept as the rows retire: the end state's value, the last node
+  // with a state worth >= 0, the reached states' back pointers.
+  float end_value = kUnreached;
+  std::size_t last_reached = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
+  std::vector<std::pair<std::uint32_t, Back>>* backs = nullptr;
   using Source = float;
   Source source(std::size_t s) const { return value[s]; }
   static bool live(Source v, float bar) { return v > bar; }
@@ -1343,6 +1408,22 @@ struct ValueLabels {
     if (back != nullptr) back[t] = b;
     return true;
   }
+  void open(std::size_t k, std::size_t first, std::size_t size) {
+    std::fill(value + first, value + first + size, kUnreached);
+    if (k == 0 && start >= 0) value[start] = kStartScore;
+  }
+  void retire(std::size_t k, std::size_t first, std::size_t size) {
+    const auto begin = static_cast<std::uint32_t>(backs != nullptr ? backs->size() : 0);
+    for (std::size_t i = 0; i < size; ++i) {
+      const float v = value[first + i];
+      if (v >= 0) last_reached = k;
+      // Every reached state but the start got its back pointer with its value.
+      if (back != nullptr && v > kUnreached && !(k == 0 && static_cast<std::int64_t>(first + i) == start))
+        backs->push_back({static_cast<std::uint32_t>(i), back[first + i]});
+    }
+    if (back != nullptr) (*back_range)[k] = {begin, static_cast<std::uint32_t>(backs->size())};
+    if (k == last && end >= 0) end_value = value[end];
+  }
 };
 
 // The other labels: which of up to 16 starts reach a state on a path whose
@@ -1350,8 +1431,12 @@ struct ValueLabels {
 // table. A state is reached so by a start exactly when that start's solve
 // with the same bar gives it a value above the bar.
 struct StartLabels {
-  std::uint16_t* mask;
-  float bar;
+  std::uint16_t* mask = nullptr;
+  float bar = kUnreached;
+  std::vector<std::pair<std::int64_t, std::uint16_t>> seeds;  // node 0's slots and their bits
+  std::size_t last = 0;
+  std::vector<std::int64_t> ends;  // per start: the slot of its end state in the last node's row, -1 if none
+  std::uint16_t reached = 0;       // the starts whose end state is reached
   using Source = std::uint16_t;
   Source source(std::size_t s) const { return mask[s]; }
   static bool live(Source m, float) { return m != 0; }
@@ -1363,6 +1448,17 @@ struct StartLabels {
     if (score <= bar) return false;
     mask[t] = static_cast<std::uint16_t>(mask[t] | m);
     return true;
+  }
+  void open(std::size_t k, std::size_t first, std::size_t size) {
+    std::fill(mask + first, mask + first + size, std::uint16_t{0});
+    if (k == 0)
+      for (const auto& [slot, bits] : seeds) mask[slot] = static_cast<std::uint16_t>(mask[slot] | bits);
+  }
+  void retire(std::size_t k, std::size_t, std::size_t) {
+    if (k != last) return;
+    for (std::size_t j = 0; j < ends.size(); ++j)
+      if (ends[j] >= 0 && ((mask[ends[j]] >> j) & 1u) != 0)
+        reached = static_cast<std::uint16_t>(reached | (1u << j));
   }
 };
 
@@ -1384,7 +1480,22 @@ std::size_t RingBand::sweep(Labels& labels, float bar) const {
           ? static_cast<float>(std::asin(std::sqrt(std::min(1.0f, bar))) * (180 / 3.14159265358979323846)) -
                 kPhiMargin
           : 0.0f;
+  // The rows enter the table in node order, up to max_jump_ ahead of the
+  // node the sweep is at, and retire in node order, when their slots are
+  // needed again or at the end (see rows_).
+  std::size_t opened = 0, retired = 0;
+  const auto retire_before = [&](std::size_t t) {
+    for (; retired < t; ++retired)
+      labels.retire(retired, static_cast<std::size_t>(row_start_[retired]), row_size(retired));
+  };
+  const auto open_through = [&](std::size_t t) {
+    for (t = std::min(t, last); opened <= t; ++opened) {
+      if (rows_ > 0 && opened >= rows_) retire_before(opened - rows_ + 1);
+      labels.open(opened, static_cast<std::size_t>(row_start_[opened]), row_size(opened));
+    }
+  };
   for (std::size_t k = 0; k <= frontier; ++k) {
+    open_through(k + max_jump_);
     if (hi_[k] < lo_[k]) continue;
     const auto node = static_cast<std::uint32_t>(k);
     for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x) {
@@ -1447,33 +1558,42 @@ std::size_t RingBand::sweep(Labels& labels, float bar) const {
       }
     }
   }
+  retire_before(opened);
   return frontier;
 }
 
 float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
-  // Only the states of the nodes the last solve reached were written: the
-  // rest still hold kUnreached (the first solve fills the whole table).
-  const auto n_states = static_cast<std::size_t>(base_.back());
-  if (value_.size() != n_states)
-    value_.assign(n_states, kUnreached);
-  else
-    std::fill(value_.begin(), value_.begin() + static_cast<std::ptrdiff_t>(written_end_), kUnreached);
-  // Every state a keep_back solve reaches gets its back pointer with its
-  // value, and reconstruct follows only those: the table is not filled
-  // (its pages are touched only where written).
-  if (keep_back) back_ = util::UninitArray<Back>(n_states);
-  auto at = [&](std::size_t k, std::int64_t x) -> std::int64_t {
-    return x < lo_[k] || x > hi_[k] ? -1 : state(k, x);
-  };
-  const std::int64_t s0 = at(0, x0);
-  written_end_ = 0;
-  if (s0 < 0) return kUnreached;
-  value_[static_cast<std::size_t>(s0)] = kStartScore;
-  ValueLabels labels{value_.data(), keep_back ? &back_[0] : nullptr};
-  const std::size_t frontier = sweep(labels, bar);
-  written_end_ = static_cast<std::size_t>(base_[frontier + 1]);
-  const std::int64_t e = at(lower_.size() - 1, x0 + m_);
-  return e < 0 ? kUnreached : value_[static_cast<std::size_t>(e)];
+  if (value_.size() != table_size_) value_.assign(table_size_, kUnreached);
+  if (keep_back && back_row_.size() != table_size_) back_row_.assign(table_size_, Back{0, 0});
+  ValueLabels labels;
+  labels.value = value_.data();
+  labels.back = keep_back ? back_row_.data() : nullptr;
+  const std::size_t last = lower_.size() - 1;
+  labels.last = last;
+  if (x0 >= lo_[0] && x0 <= hi_[0]) labels.start = state(0, x0);
+  if (x0 + m_ >= lo_[last] && x0 + m_ <= hi_[last]) labels.end = state(last, x0 + m_);
+  if (keep_back) {
+    back_range_.assign(lower_.size(), {0, 0});
+    backs_.clear();
+    labels.back_range = &back_range_;
+    labels.backs = &backs_;
+  }
+  last_reached_ = 0;
+  if (labels.start < 0) return kUnreached;
+  sweep(labels, bar);
+  last_reached_ = labels.last_reached;
+  return labels.end_value;
+}
+
+Back RingBand::back_of(std::size_t k, std::int64_t x) const {
+  const auto [begin, end] = back_range_[k];
+  const auto off = static_cast<std::uint32_t>(x - lo_[k]);
+  const auto it =
+      std::lower_bound(backs_.begin() + begin, backs_.begin() + end, off,
+                       [](const std::pair<std::uint32_t, Back>& e, std::uint32_t o) { return e.first < o; });
+  if (it == backs_.begin() + end || it->first != off)
+    throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
+  return it->second;
 }
 
 // The starts after the first rarely beat it, but each of their solves
@@ -1484,33 +1604,30 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
 // same best start and band.
 std::vector<bool> RingBand::starts_beating(const std::vector<std::int64_t>& starts, float bar) {
   std::vector<bool> can(starts.size(), false);
-  const auto n_states = static_cast<std::size_t>(base_.back());
   const std::size_t last = lower_.size() - 1;
   constexpr std::size_t kBits = 16;
+  if (mask_.size() != table_size_) mask_.assign(table_size_, 0);
   for (std::size_t from = 0; from < starts.size(); from += kBits) {
     const std::size_t to = std::min(starts.size(), from + kBits);
-    std::vector<std::uint16_t> mask(n_states, 0);
-    bool any = false;
-    for (std::size_t j = from; j < to; ++j)
-      if (starts[j] >= lo_[0] && starts[j] <= hi_[0]) {
-        mask[static_cast<std::size_t>(state(0, starts[j]))] |= static_cast<std::uint16_t>(1u << (j - from));
-        any = true;
-      }
-    if (!any) continue;
-    StartLabels labels{mask.data(), bar};
-    sweep(labels, bar);
+    StartLabels labels;
+    labels.mask = mask_.data();
+    labels.bar = bar;
+    labels.last = last;
     for (std::size_t j = from; j < to; ++j) {
+      if (starts[j] >= lo_[0] && starts[j] <= hi_[0])
+        labels.seeds.push_back({state(0, starts[j]), static_cast<std::uint16_t>(1u << (j - from))});
       const std::int64_t end = starts[j] + m_;
-      if (end >= lo_[last] && end <= hi_[last] &&
-          ((mask[static_cast<std::size_t>(state(last, end))] >> (j - from)) & 1u) != 0)
-        can[j] = true;
+      labels.ends.push_back(end >= lo_[last] && end <= hi_[last] ? state(last, end) : -1);
     }
+    if (labels.seeds.empty()) continue;
+    sweep(labels, bar);
+    for (std::size_t j = from; j < to; ++j)
+      if (((labels.reached >> (j - from)) & 1u) != 0) can[j] = true;
   }
   return can;
 }
 
 BandResult RingBand::reconstruct(std::int64_t x0) {
-  auto at = [&](std::size_t k, std::int64_t x) { return state(k, x); };
   BandResult r;
   std::vector<std::int64_t> used_x;       // upper points on the band boundary, reversed
   std::vector<std::uint32_t> used_nodes;  // lower nodes, reversed
@@ -1519,7 +1636,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
   used_x.push_back(x);
   used_nodes.push_back(static_cast<std::uint32_t>(k));
   while (!(k == 0 && x == x0)) {
-    const Back bk = back_[static_cast<std::size_t>(at(k, x))];
+    const Back bk = back_of(k, x);
     // The predecessor: the same node at a lower upper point, or an earlier
     // node at the same one, in its window (so the walk ends).
     if (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= incoming_[k].size())
@@ -1807,10 +1924,7 @@ BandResult RingBand::run() {
     // Name the place where the program got stuck: the last node the
     // nearest start reached, and the staircase vertex after it.
     solve(starts.empty() ? lo_[0] : starts[0], false);
-    std::size_t far = 0;
-    for (std::size_t k = 0; k < lower_.size(); ++k)
-      for (std::int64_t x = lo_[k]; x <= hi_[k]; ++x)
-        if (value_[static_cast<std::size_t>(state(k, x))] >= 0) far = k;
+    const std::size_t far = last_reached_;
     const Point p = lower_[std::min((far / kSlots + 1) * kSlots, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
                            " past the staircase point " + format_point(lower_[far].p) + " (next " +

@@ -68,6 +68,10 @@ struct RingBandOptions {
   // (on nazca_monkey.dat the 11 later solves, 4.2 s, become one sweep of
   // about 0.6 s). Off only to test that sameness.
   bool screen_starts = true;
+  // The program's table as a ring of rows where that is smaller
+  // (ring_band.cpp, lay_out_rows; the band is the same); off, one row per
+  // lower node, only to test that sameness.
+  bool ring_of_rows = true;
   // The program first looks only for bands whose smallest angle (the
   // score) is above this many degrees, and again with no bar if there is
   // none: the band is the same either way, and the bar spares the states

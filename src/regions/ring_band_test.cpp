@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -254,6 +255,32 @@ TEST(RingBandStarts, ScreenKeepsTheBandsOfEveryStart) {
     ASSERT_EQ(screened.size(), solved.size());
     for (std::size_t r = 0; r < screened.size(); ++r)
       EXPECT_EQ(screened[r].triangles, solved[r].triangles) << "ring " << r;
+  }
+}
+
+// The program's table as a ring of rows (ring_band.cpp, lay_out_rows) gives
+// the bands of one row per node: a 1,000-gon of radius 1000 with a 200-gon
+// hole, and the letter A (rings of 128 or 256 rows instead of tables of
+// 0.1 to 9.5 million states; with too few rows for the lower moves' reach
+// the test fails).
+TEST(RingBandRows, RingOfRowsKeepsTheBands) {
+  std::vector<Point> outer, hole;
+  for (int i = 0; i < 1000; ++i)
+    outer.push_back(
+        {1000 * std::cos(2 * std::numbers::pi * i / 1000), 1000 * std::sin(2 * std::numbers::pi * i / 1000)});
+  for (int i = 0; i < 200; ++i)
+    hole.push_back({300 + 200 * std::cos(-2 * std::numbers::pi * i / 200),
+                    200 * std::sin(-2 * std::numbers::pi * i / 200)});
+  RingBandOptions per_node;
+  per_node.ring_of_rows = false;
+  for (const Domain& d : {Domain::from_rings({outer, hole}), capital_a()}) {
+    const std::vector<BandResult> ring = bands_and_wedges(d, RingBandOptions{});
+    const std::vector<BandResult> dense = bands_and_wedges(d, per_node);
+    ASSERT_EQ(ring.size(), dense.size());
+    for (std::size_t r = 0; r < ring.size(); ++r) {
+      EXPECT_FALSE(ring[r].triangles.empty()) << "ring " << r;
+      EXPECT_EQ(ring[r].triangles, dense[r].triangles) << "ring " << r;
+    }
   }
 }
 }  // namespace

@@ -1,15 +1,15 @@
-// An allocator for the few very large, short-lived arrays of the pipeline
-// (the band program's state tables): on Linux it asks for transparent huge
-// pages, so that filling a fresh array of hundreds of megabytes faults in
-// 2 MiB pages instead of 4 KiB ones (on the disk5000 benchmark the page
-// faults of those tables cost more than the program's arithmetic on some
-// rings). Smaller arrays, and other systems, get plain operator new.
+// An allocator for the few very large arrays of the pipeline (the feature
+// tree's per-cell facts; the band program's state tables until they became
+// a ring of rows): on Linux it asks for transparent huge pages, so that
+// filling a fresh array of hundreds of megabytes faults in 2 MiB pages
+// instead of 4 KiB ones (on the disk5000 benchmark the page faults of the
+// band tables cost more than the program's arithmetic on some rings).
+// Smaller arrays, and other systems, get plain operator new.
 #pragma once
 
 #include <cstddef>
 #include <cstdlib>
 #include <new>
-#include <type_traits>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -55,39 +55,6 @@ struct HugePageAllocator {
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator<U>&) noexcept {
     return true;
   }
-};
-
-// An array of trivial elements left uninitialised (its pages are touched
-// only where written), from HugePageAllocator.
-template <class T>
-class UninitArray {
-  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
-
- public:
-  UninitArray() = default;
-  explicit UninitArray(std::size_t n) : data_(HugePageAllocator<T>().allocate(n)), size_(n) {}
-  UninitArray(const UninitArray&) = delete;
-  UninitArray& operator=(const UninitArray&) = delete;
-  UninitArray(UninitArray&& o) noexcept : data_(o.data_), size_(o.size_) { o.data_ = nullptr, o.size_ = 0; }
-  UninitArray& operator=(UninitArray&& o) noexcept {
-    if (this != &o) {
-      release();
-      data_ = o.data_, size_ = o.size_;
-      o.data_ = nullptr, o.size_ = 0;
-    }
-    return *this;
-  }
-  ~UninitArray() { release(); }
-  T& operator[](std::size_t i) { return data_[i]; }
-  const T& operator[](std::size_t i) const { return data_[i]; }
-  std::size_t size() const { return size_; }
-
- private:
-  void release() {
-    if (data_ != nullptr) HugePageAllocator<T>().deallocate(data_, size_);
-  }
-  T* data_ = nullptr;
-  std::size_t size_ = 0;
 };
 
 }  // namespace nicemesh::util

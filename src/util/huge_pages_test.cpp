@@ -22,19 +22,5 @@ TEST(HugePageAllocator, LargeArraysAreAlignedToHugePagesAndHoldTheirValues) {
   EXPECT_EQ(small[9], 7);
 }
 
-TEST(UninitArray, KeepsWhatIsWrittenAndMoves) {
-  UninitArray<std::uint64_t> a(3'000'000);
-  a[0] = 1;
-  a[2'999'999] = 2;
-  UninitArray<std::uint64_t> b = std::move(a);
-  EXPECT_EQ(a.size(), 0u);
-  EXPECT_EQ(b.size(), 3'000'000u);
-  EXPECT_EQ(b[0], 1u);
-  EXPECT_EQ(b[2'999'999], 2u);
-  b = UninitArray<std::uint64_t>(4);
-  b[3] = 5;
-  EXPECT_EQ(b[3], 5u);
-}
-
 }  // namespace
 }  // namespace nicemesh::util
