@@ -188,17 +188,20 @@ std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y
 
 // The chain plans: for each height, the interior near points that make the
 // strip's worst angle largest, found by dynamic programming along the strip.
-// The strip rule couples only neighbours: each triangle has one or two
-// near points, and two only if they are consecutive (t_k is the apex over
-// [f_k, f_k+1] and a base end under f_k and under f_k+1), so the best
-// worst cotangent left of t_k is a function of t_k alone, built from that
-// of t_k-1 (a shortest-path recursion over the strip). Each interior t_k takes one of kChainSamples evenly
-// spread positions inside its far interval. The blends above fix the shape of the near line in advance
-// (uniform, midpoints, clamped) and can miss every feasible line: with uneven far intervals a strip exists
-// only where each t_k sits near one end of its interval, and which end alternates with the gaps (the
-// star-with-holes domains 1094, 1736, 2046 and 2060 of the long property run, angles 50-60 degrees with 4 to
-// 15 intervals, had no blended strip that passed). These plans come after the blended ones, so a wedge that
-// the blends could mesh is meshed as before (and the census, which the blends pass, does not see them).
+// The strip rule couples only neighbours: each triangle has one or two near
+// points, and two only if they are consecutive (t_k is the apex over [f_k,
+// f_k+1] and a base end under f_k and under f_k+1), so the best worst
+// cotangent left of t_k is a function of t_k alone, built from that of t_k-1
+// (a shortest-path recursion over the strip). Each interior t_k takes one of
+// kChainSamples evenly spread positions inside its far interval. The blends
+// above fix the shape of the near line in advance (uniform, midpoints,
+// clamped) and can miss every feasible line: with uneven far intervals a
+// strip exists only where each t_k sits near one end of its interval, and
+// which end alternates with the gaps (the star-with-holes domains 1094, 1736,
+// 2046 and 2060 of the long property run, angles 50-60 degrees with 4 to 15
+// intervals, had no blended strip that passed). These plans come after the
+// blended ones, so a wedge that the blends could mesh is meshed as before
+// (and the census, which the blends pass, does not see them).
 constexpr int kChainSamples = 64;
 
 StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& legs, double h) {

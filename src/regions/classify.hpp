@@ -98,15 +98,16 @@ struct ClassifyOptions {
   // census of 611 / shared-data files: 0 (none) 179 / 65 / 608 / 32, 0.75
   // and 1.0 181 / 71 / 608 / 32, 1.5 181 / 70 / 607 / 32.
   double slanted_convex_clearance = 1.0;
-  // Classification rounds (each splits something and classifies again)
-  // before giving up. The tooth rule refines one generation per round, so a
-  // crawl of kToothGenerations (classify.cpp) generations along a thin part takes several
-  // hundred rounds (the census's 1-degree vertex needed more than 400 with
-  // 120 generations); 2,000 -> 6,000 with 1,000 generations; 6,000 ->
-  // 20,000 once the rounds became incremental (a round of the crawl costs a
-  // few hundred microseconds): slits 1205 and 1962 and comb 1380 of the long
-  // property run (seeds 1000-2428) mesh after 6,850, 7,678 and 7,315 rounds
-  // (2.8, 3.5 and 5.8 s; 357,000 to 505,000 triangles).
+  // Classification rounds (each splits something and classifies again) before
+  // giving up. The tooth rule refines one generation per round, so a crawl of
+  // kToothGenerations (classify.cpp) generations along a thin part takes
+  // several hundred rounds (the census's 1-degree vertex needed more than 400
+  // with 120 generations); 2,000 -> 6,000 with 1,000 generations; 6,000 ->
+  // 20,000 once the rounds became incremental (a round of the crawl costs well
+  // under a millisecond: slit 1205's first 6,000 took 0.6 s): slits 1205 and
+  // 1962 and comb 1380 of the long property run (seeds 1000-2428) mesh after
+  // 6,850, 7,678 and 7,315 rounds (2.8, 3.5 and 5.8 s; 357,000 to 505,000
+  // triangles).
   int max_rounds = 20000;
 };
 
