@@ -446,7 +446,9 @@ class RingBand {
   // its range of backs_, in order of x.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> back_range_;
   std::vector<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
-  std::size_t last_reached_ = 0;   // the last node where the last solve reached a state worth >= 0
+  // The last node that the last solve reached (wrote a value into): with
+  // no bar, the last node with a state worth >= 0.
+  std::size_t last_reached_ = 0;
   std::vector<double> stair_pos_;  // per original staircase index
   double grid_ = 0;
   // The program's rounding allowance (see nice_up_to_rounding), a length:
@@ -1388,10 +1390,9 @@ struct ValueLabels {
   std::int64_t start = -1;  // slot of the start state (in node 0's row)
   std::size_t last = 0;     // the last node
   std::int64_t end = -1;    // slot of the end state (in the last node's row), -1: none
-  // Results, kept as the rows retire: the end state's value, the last node
-  // with a state worth >= 0, the reached states' back pointers.
+  // Results, kept as the rows retire: the end state's value and (if kept)
+  // the reached states' back pointers.
   float end_value = kUnreached;
-  std::size_t last_reached = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
   std::vector<std::pair<std::uint32_t, Back>>* backs = nullptr;
   using Source = float;
@@ -1413,16 +1414,14 @@ struct ValueLabels {
     if (k == 0 && start >= 0) value[start] = kStartScore;
   }
   void retire(std::size_t k, std::size_t first, std::size_t size) {
-    const auto begin = static_cast<std::uint32_t>(backs != nullptr ? backs->size() : 0);
-    for (std::size_t i = 0; i < size; ++i) {
-      const float v = value[first + i];
-      if (v >= 0) last_reached = k;
-      // Every reached state but the start got its back pointer with its value.
-      if (back != nullptr && v > kUnreached && !(k == 0 && static_cast<std::int64_t>(first + i) == start))
-        backs->push_back({static_cast<std::uint32_t>(i), back[first + i]});
-    }
-    if (back != nullptr) (*back_range)[k] = {begin, static_cast<std::uint32_t>(backs->size())};
     if (k == last && end >= 0) end_value = value[end];
+    if (back == nullptr) return;
+    // Every reached state but the start got its back pointer with its value.
+    const auto begin = static_cast<std::uint32_t>(backs->size());
+    for (std::size_t i = 0; i < size; ++i)
+      if (value[first + i] > kUnreached && !(k == 0 && static_cast<std::int64_t>(first + i) == start))
+        backs->push_back({static_cast<std::uint32_t>(i), back[first + i]});
+    (*back_range)[k] = {begin, static_cast<std::uint32_t>(backs->size())};
   }
 };
 
@@ -1580,8 +1579,7 @@ float RingBand::solve(std::int64_t x0, bool keep_back, float bar) {
   }
   last_reached_ = 0;
   if (labels.start < 0) return kUnreached;
-  sweep(labels, bar);
-  last_reached_ = labels.last_reached;
+  last_reached_ = sweep(labels, bar);
   return labels.end_value;
 }
 
