@@ -670,6 +670,9 @@ void Classifier::update_split_sets(bool all) {
     vertex_coarse_leaves_.clear();
     for (std::uint32_t c : leaves_) consider(c);
   } else {
+    // A cell beside several new leaves is listed once for each of them.
+    std::sort(dirty_.begin(), dirty_.end());
+    dirty_.erase(std::unique(dirty_.begin(), dirty_.end()), dirty_.end());
     for (std::uint32_t c : dirty_) consider(c);
   }
   dirty_.clear();

@@ -145,14 +145,17 @@ struct PointBox {
 class UpperStepFilter {
  public:
   UpperStepFilter(const Point& u, const Point& l, double reach, double rounding = 0)
-      : u_(u), l_(l), reach_(reach), lx_(l.x - u.x), ly_(l.y - u.y) {
-    const double ul = std::sqrt((l.x - u.x) * (l.x - u.x) + (l.y - u.y) * (l.y - u.y));  // not hypot: slower
-    ul_ = ul;
+      : u_(u),
+        l_(l),
+        reach_(reach),
+        lx_(l.x - u.x),
+        ly_(l.y - u.y),
+        ul_(std::sqrt(lx_ * lx_ + ly_ * ly_)) {  // |L - u|; not hypot: slower
     // Plus twice triangle_score's rounding allowance (its longer leg is at
-    // most reach + ul).
-    margin_u_ = 1e-6 * ul * reach + 2 * rounding * (reach + ul);
+    // most reach + |L - u|).
+    margin_u_ = 1e-6 * ul_ * reach + 2 * rounding * (reach + ul_);
     margin_l_ =
-        1e-6 * ul * (reach + ul) + 2 * rounding * (reach + ul);  // |wL| <= |wu| + |uL| within the reach
+        1e-6 * ul_ * (reach + ul_) + 2 * rounding * (reach + ul_);  // |wL| <= |wu| + |uL| within the reach
   }
   bool rejects(const Point& w) const {
     if (farther_than(u_, w, reach_)) return true;
