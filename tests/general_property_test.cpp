@@ -391,35 +391,32 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Comb 5088 needs the square step's lead-in (ring_band.cpp,
   // find_square_steps; before, no band beside a wall of two fine cells
   // whose square a one-cell tooth's side met).
-  const std::vector<Case> cases{{Family::comb, 5088},
-                                {Family::slit, 5109},
-                                {Family::moderate, 5034},
-                                {Family::slit, 5053},
-                                {Family::slit, 5106},
-                                {Family::slit, 5090},
-                                {Family::spike, 5005},
-                                {Family::comb, 7006},
-                                {Family::comb, 5113},
-                                {Family::near_collinear, 7006},
-                                {Family::near_collinear, 7003},
-                                {Family::spike, 7000},
-                                {Family::moderate, 1008},
-                                {Family::moderate, 1011},
-                                {Family::moderate, 1032},
-                                {Family::moderate, 1065},
-                                {Family::moderate, 1092},
-                                {Family::spike, 5000},
-                                {Family::spike, 5010},
-                                {Family::spike, 5011},
-                                {Family::spike, 5014},
-                                {Family::spike, 5016},
-                                {Family::spike, 5021},
-                                {Family::moderate, 1006},
-                                {Family::moderate, 1024},
-                                {Family::spiral, 7009},
-                                {Family::slit, 7002},
-                                {Family::comb, 7014},
-                                {Family::comb, 7015}};
+  // Slit 2086 (offset by 1e6) needs projections kept where they are
+  // (ring_band.cpp, add_edge_points; before, "could not round the points"
+  // at a right angle of 90.0004 degrees at a projection; with that alone,
+  // comb 7015 got a foot with right angles on both sides, 90.000003 and
+  // 89.999999 degrees, which no rounding mends; it meshes with the
+  // partners below, but the foot's case is open). Stars with holes
+  // 2124 (a vertex of 70.8 degrees) and comb 1896 (the end of a 1.7-degree
+  // tooth's cut) need the isosceles partners (ring_band.cpp,
+  // isosceles_partners; before, refused for angles of 16.8 and 17.5
+  // degrees).
+  const std::vector<Case> cases{{Family::slit, 2086},           {Family::star_holes, 2124},
+                                {Family::comb, 1896},           {Family::comb, 5088},
+                                {Family::slit, 5109},           {Family::moderate, 5034},
+                                {Family::slit, 5053},           {Family::slit, 5106},
+                                {Family::slit, 5090},           {Family::spike, 5005},
+                                {Family::comb, 7006},           {Family::comb, 5113},
+                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
+                                {Family::spike, 7000},          {Family::moderate, 1008},
+                                {Family::moderate, 1011},       {Family::moderate, 1032},
+                                {Family::moderate, 1065},       {Family::moderate, 1092},
+                                {Family::spike, 5000},          {Family::spike, 5010},
+                                {Family::spike, 5011},          {Family::spike, 5014},
+                                {Family::spike, 5016},          {Family::spike, 5021},
+                                {Family::moderate, 1006},       {Family::moderate, 1024},
+                                {Family::spiral, 7009},         {Family::slit, 7002},
+                                {Family::comb, 7014},           {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

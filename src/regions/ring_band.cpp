@@ -206,7 +206,7 @@ struct UpperPoint {
   float theta = 0;           // a ring point: the vertex's interior angle
   bool optional = false;
   bool cuttable = false;  // an acute vertex: the band may cut it off
-  bool movable = false;   // rounded: a point on a slanted edge or a fan's ring point (certify_ring_points)
+  bool movable = false;   // rounded (certify_ring_points): on a slanted edge, not a projection; a ring point
 };
 
 struct LowerNode {
@@ -294,7 +294,9 @@ class RingBand {
   void build_upper();
   std::vector<std::vector<EdgeCandidate>> edge_candidates();
   void add_ring_points(std::size_t k, double theta);
-  void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c);
+  void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c, std::vector<EdgeCandidate>& partners);
+  std::vector<std::vector<EdgeCandidate>> isosceles_partners(
+      const std::vector<std::vector<EdgeCandidate>>& cand) const;
   void build_lower();
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
@@ -697,12 +699,59 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   }
 }
 
+// The cut at a vertex v of less than 90 degrees (upper_step) is the
+// triangle v A B on the upper points A and B around v. Isosceles, its
+// angles at A and B are 90 - theta / 2 (45 to 60 degrees for theta from 90
+// down to 60; below, the acute cut takes over). With A at a wanted point
+// of one edge and B wherever the other edge's points happen to be, the
+// triangle A B L below it had an angle of 16 degrees at A (stars with
+// holes 2124: a vertex of 70.8 degrees, cut at 0.30 on one edge and 0.58
+// on the other). So every wanted point within 3 cells of such a vertex
+// gets a partner on the other edge at the same distance from v; and so at
+// every vertex below opt_.isosceles_partners_below_deg (comb 1896: without
+// them an angle of 17.5 degrees beside the end A of a 1.7-degree tooth's
+// cut, where the angle is 90.8 degrees). Never on a cut A B: the acute
+// wedge meshes v A B on the points the band leaves there, and partners at
+// A and B (90 + theta / 2) that even out its end intervals mesh star
+// 1823's cut but gave debug.dat's cut of 15 degrees an angle of 19.4 in
+// the wedge. Partners go on an edge only where they displace no other
+// point (add_edge_points).
+std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
+    const std::vector<std::vector<EdgeCandidate>>& cand) const {
+  const std::size_t n = ring_edges_.size();
+  std::vector<std::vector<EdgeCandidate>> partners(n);
+  auto on_cut = [&](std::size_t k) {
+    return std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(),
+                              b_.edges[ring_edges_[k]].segment);
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t v = b_.edges[ring_edges_[k]].a;
+    if (!(b_.interior_angle_deg(v) < opt_.isosceles_partners_below_deg)) continue;
+    const std::size_t in = (k + n - 1) % n;  // the edge into v; edge k leaves it
+    const double len_in = start_pos_[in + 1] - start_pos_[in], len_out = start_pos_[k + 1] - start_pos_[k];
+    if (!on_cut(k))
+      for (const EdgeCandidate& ec : cand[in]) {
+        const double d = (1 - ec.t) * len_in;
+        if (d < 3 * ec.g && d < 0.45 * len_out)
+          partners[k].push_back({d / len_out, ec.g, EdgeCandidate::gap, 0});
+      }
+    if (!on_cut(in))
+      for (const EdgeCandidate& ec : cand[k]) {
+        const double d = ec.t * len_out;
+        if (d < 3 * ec.g && d < 0.45 * len_in)
+          partners[in].push_back({1 - d / len_in, ec.g, EdgeCandidate::gap, 0});
+      }
+  }
+  return partners;
+}
+
 // Optional points on ring edge k: the wanted points c, plus points
 // splitting gaps longer than 0.3 cell sides. Near-duplicates (closer than
 // 2 % of a cell side) are dropped unless both make right angles: a foot and
 // a projection a hair apart are different right angles, and the program
 // never uses both.
-void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
+void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c,
+                               std::vector<EdgeCandidate>& partners) {
   const std::uint32_t e = ring_edges_[k];
   const Point& a = b_.vertices[b_.edges[e].a];
   const Point& q = b_.vertices[b_.edges[e].b];
@@ -734,36 +783,65 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c) {
   // non-obtuse (the funny.dat cut of 59.9 degrees had 0.13 beside 0.75).
   const bool cut =
       std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), b_.edges[e].segment);
+  auto point_of = [&](const EdgeCandidate& ec) -> Point {
+    const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);
+    if (ec.kind == EdgeCandidate::horizontal) return {x, ec.fixed};
+    if (ec.kind == EdgeCandidate::vertical) return {ec.fixed, y};
+    if (ec.kind == EdgeCandidate::foot || ec.kind == EdgeCandidate::diagonal || axis_edge) return {x, y};
+    return geometry::point_on_segment(a, q, ec.t, std::min(1e-3, 0.01 * ec.g / len)).p;
+  };
+  auto min_gap = [&](const EdgeCandidate& ec) { return 0.02 * ec.g / len; };
+  auto clear_of_cut_ends = [&](const EdgeCandidate& ec) {
+    return !cut || std::min(ec.t, 1 - ec.t) * len >= opt_.cut_end_clearance * ec.g;
+  };
+  std::vector<EdgeCandidate> kept;
+  std::vector<Point> at;  // kept[i]'s point
   double last = 0;
   bool last_right = false;
   for (const EdgeCandidate& ec : with_gaps) {
-    const double min_gap = 0.02 * ec.g / len;
     const bool right = ec.kind != EdgeCandidate::gap;
-    if (1 - ec.t < min_gap || (ec.t - last < min_gap && !(right && last_right))) continue;
-    if (cut && std::min(ec.t, 1 - ec.t) * len < opt_.cut_end_clearance * ec.g) continue;
-    if (ec.t <= last) continue;
+    if (1 - ec.t < min_gap(ec) || (ec.t - last < min_gap(ec) && !(right && last_right))) continue;
+    if (!clear_of_cut_ends(ec) || ec.t <= last) continue;
+    const Point p = point_of(ec);
+    if (p == a || p == q || (at.empty() ? !upper_.empty() && upper_.back().p == p : at.back() == p)) continue;
+    kept.push_back(ec);
+    at.push_back(p);
+    last = ec.t;
+    last_right = right;
+  }
+  // Partners (isosceles_partners) only between points farther apart than
+  // the near-duplicate distance, so that they displace none.
+  std::sort(partners.begin(), partners.end(), by_t);
+  for (const EdgeCandidate& pc : partners) {
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(kept.begin(), kept.end(), pc, by_t) - kept.begin());
+    const double before = i > 0 ? kept[i - 1].t : 0, after = i < kept.size() ? kept[i].t : 1;
+    if (pc.t - before < min_gap(pc) || after - pc.t < min_gap(pc) || !clear_of_cut_ends(pc)) continue;
+    const Point p = point_of(pc);
+    if (p == a || p == q || (i > 0 && at[i - 1] == p) || (i < kept.size() && at[i] == p)) continue;
+    kept.insert(kept.begin() + static_cast<std::ptrdiff_t>(i), pc);
+    at.insert(at.begin() + static_cast<std::ptrdiff_t>(i), p);
+  }
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const EdgeCandidate& ec = kept[i];
     UpperPoint ep;
-    const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);
-    if (ec.kind == EdgeCandidate::horizontal) {
-      ep.p = {x, ec.fixed};
-    } else if (ec.kind == EdgeCandidate::vertical) {
-      ep.p = {ec.fixed, y};
-    } else if (ec.kind == EdgeCandidate::foot || ec.kind == EdgeCandidate::diagonal || axis_edge) {
-      ep.p = {x, y};
-    } else {
-      ep.p = geometry::point_on_segment(a, q, ec.t, std::min(1e-3, 0.01 * ec.g / len)).p;
-    }
-    if (ep.p == a || ep.p == q) continue;
-    if (!upper_.empty() && upper_.back().p == ep.p) continue;
+    ep.p = at[i];
     ep.pos = start_pos_[k] + ec.t * len;
     ep.edge = e;
     ep.optional = true;
     // (Points on a cut segment may move too: the acute wedge takes them
-    // from the band's ring pieces afterwards.)
-    ep.movable = !axis_edge;
+    // from the band's ring pieces afterwards.) A projection may not: its
+    // copied coordinate is what makes the right angle at its staircase
+    // vertex exact, so moving it could only trade one angle over 90 for
+    // another. Where coordinates are large against the cells, an angle at
+    // a projection within the rounding allowance could then never be
+    // certified (combs 1126 and 1159 and slit 2086 of the long run, offset
+    // by 1e6, were refused so, each at a right angle at a projection);
+    // without the allowance the program judges it exactly and finds
+    // another band.
+    const bool projection = ec.kind == EdgeCandidate::horizontal || ec.kind == EdgeCandidate::vertical;
+    ep.movable = !axis_edge && !projection;
     upper_.push_back(ep);
-    last = ec.t;
-    last_right = right;
   }
 }
 
@@ -777,6 +855,7 @@ void RingBand::build_upper() {
   find_turns();
   find_square_steps();
   std::vector<std::vector<EdgeCandidate>> cand = edge_candidates();
+  std::vector<std::vector<EdgeCandidate>> partners = isosceles_partners(cand);
   upper_.clear();
   for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
     const std::uint32_t e = ring_edges_[k];
@@ -796,7 +875,7 @@ void RingBand::build_upper() {
       add_ring_points(k, theta);
       upper_.push_back(vp);  // the second visit of v
     }
-    add_edge_points(k, cand[k]);
+    add_edge_points(k, cand[k], partners[k]);
   }
   m_ = static_cast<std::int64_t>(upper_.size());
   // next_mandatory_[i] = smallest j > i (extended, < i + m + 1) with a mandatory point.

@@ -87,6 +87,12 @@ struct RingBandOptions {
   std::vector<std::uint32_t> cut_segments;
   // On a cut, no optional point closer to A or B than this many cell sides.
   double cut_end_clearance = 0.5;
+  // At vertices below this angle (degrees), the wanted points of each edge
+  // within 3 cells of the vertex get a partner on the other edge at the
+  // same distance (ring_band.cpp, isosceles_partners; none on a cut A B):
+  // the band's cut v A B at a vertex below 90 is best isosceles, and the
+  // vertex fans above 90 gain the same symmetry. 0: none.
+  double isosceles_partners_below_deg = 135.0;
 };
 
 // Triangulates the band of ring `ring` between the ring and its staircase.
