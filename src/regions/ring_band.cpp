@@ -710,12 +710,16 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
 // gets a partner on the other edge at the same distance from v; and so at
 // every vertex below opt_.isosceles_partners_below_deg (comb 1896: without
 // them an angle of 17.5 degrees beside the end A of a 1.7-degree tooth's
-// cut, where the angle is 90.8 degrees). Never on a cut A B: the acute
-// wedge meshes v A B on the points the band leaves there, and partners at
-// A and B (90 + theta / 2) that even out its end intervals mesh star
-// 1823's cut but gave debug.dat's cut of 15 degrees an angle of 19.4 in
-// the wedge. Partners go on an edge only where they displace no other
-// point (add_edge_points).
+// cut, where the angle is 90.8 degrees). On a cut A B only for cuts of
+// kPartnersOnCutsFrom degrees or more: the acute wedge meshes v A B on the
+// points the band leaves there, and the end intervals of a strip between
+// parallel lines may differ by a factor 1 + 1 / tan^2(theta / 2) at most
+// (4.0 at 60 degrees, 6.8 at 45, 59 at 15), so partners that even them
+// out matter most at wide cuts: star 1823's cut of 60 degrees meshes with
+// them, while debug.dat's of 15 degrees got an angle of 19.4 in the wedge.
+// Partners go on an edge only where they displace no other point
+// (add_edge_points).
+constexpr double kPartnersOnCutsFrom = 45.0;
 std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
     const std::vector<std::vector<EdgeCandidate>>& cand) const {
   const std::size_t n = ring_edges_.size();
@@ -729,13 +733,15 @@ std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
     if (!(b_.interior_angle_deg(v) < opt_.isosceles_partners_below_deg)) continue;
     const std::size_t in = (k + n - 1) % n;  // the edge into v; edge k leaves it
     const double len_in = start_pos_[in + 1] - start_pos_[in], len_out = start_pos_[k + 1] - start_pos_[k];
-    if (!on_cut(k))
+    // At an end of a cut the angle is 90 + theta / 2 (theta the cut's).
+    const bool wide_cut = 2 * (b_.interior_angle_deg(v) - 90) >= kPartnersOnCutsFrom;
+    if (!on_cut(k) || wide_cut)
       for (const EdgeCandidate& ec : cand[in]) {
         const double d = (1 - ec.t) * len_in;
         if (d < 3 * ec.g && d < 0.45 * len_out)
           partners[k].push_back({d / len_out, ec.g, EdgeCandidate::gap, 0});
       }
-    if (!on_cut(in))
+    if (!on_cut(in) || wide_cut)
       for (const EdgeCandidate& ec : cand[k]) {
         const double d = ec.t * len_out;
         if (d < 3 * ec.g && d < 0.45 * len_in)
@@ -1785,13 +1791,18 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
 // Design notes section 4, certified rounding: the program accepted right
 // angles at rounded ring points up to rounding_ (nice_up_to_rounding); here
 // each ring point at which a triangle is obtuse beyond G2's tolerance moves
-// to one of the doubles next to it, within 2 ulp of its edge's line (half
-// the checker's boundary tolerance), where all of its triangles are
+// to one of the doubles next to it, within 3 ulp of its edge's line (the
+// checker's boundary tolerance is 4), where all of its triangles are
 // counter-clockwise and non-obtuse within the tolerance (exact). A right
 // angle at a foot has room on the side away from its neighbour along the
 // edge (a few ulps there make it acute by far less than the tolerance), so
-// a point nearby does. Nearest first; a few passes, since a move changes
-// the neighbours' angles by a few ulps too. If a triangle stays obtuse the
+// a point nearby does. A foot with a right angle on each side (two
+// triangles, the angles summing to 180) has room only off the line, on the
+// side away from the band, where they sum to less: with 2 ulp there (the
+// limit until 2026-12-20) comb 7015 of the regression domains (offset 1e6)
+// kept one of 90.000003 degrees when its projections stopped moving; 3
+// ulp mend it. Nearest first; a few passes, since a move changes the
+// neighbours' angles by a few ulps too. If a triangle stays obtuse the
 // band is refused.
 void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
                                    const std::vector<std::int64_t>& used_x) const {
@@ -1824,7 +1835,7 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
       if (edge == kFree) return true;
       const Point& a = b_.vertices[b_.edges[edge].a];
       const Point& b = b_.vertices[b_.edges[edge].b];
-      return geometry::within_distance_of_segment(q, a, b, 2 * geometry::largest_ulp(a, b));
+      return geometry::within_distance_of_segment(q, a, b, 3 * geometry::largest_ulp(a, b));
     };
     const std::vector<std::uint32_t> tris = triangles_at[key_of(p)];
     for (const auto& [i, j] : offsets) {

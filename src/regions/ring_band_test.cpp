@@ -1,6 +1,7 @@
-// The ring band's square step (ring_band.cpp, add_square_step) and its end
-// clearance on acute cuts, each on an input that needs it, run through the
-// pipeline's stages so that the band can be built with and without them.
+// The ring band's square step (ring_band.cpp, add_square_step), its end
+// clearance on acute cuts, its isosceles partners and its certified
+// rounding, each on an input that needs it, run through the pipeline's
+// stages so that the band can be built with and without them.
 #include "regions/ring_band.hpp"
 
 #include <gtest/gtest.h>
@@ -155,6 +156,37 @@ TEST(RingBandSquareStep, PolygonTest02Meshes) { expect_nice_mesh(poly2tri_polygo
 TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
 
 TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
+
+// Stars with holes 2124 (none of its angles below 70.8 degrees): at the
+// 70.8-degree vertex the band's cut v A B took A at 0.30 on one edge and B
+// at 0.58 on the other, and the triangle below it had an angle of 16.1
+// degrees. With the isosceles partners (ring_band.cpp) the cut can be
+// isosceles, and every band angle is 20 or more.
+TEST(RingBandPartners, Star2124NeedsThem) {
+  const Domain d =
+      testgen::general::generate_general(testgen::general::Family::star_holes, 2124, testgen::Transform::none)
+          .domain();
+  RingBandOptions without;
+  without.isosceles_partners_below_deg = 0;
+  EXPECT_LT(smallest_band_angle(d, without), 20.0);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 20.0);
+  expect_nice_mesh(d);
+}
+
+// Comb 7015 offset by 1e6 (cells of about 2e-3 at coordinates of 1e6),
+// without the isosceles partners: the band has a foot with right angles on
+// both sides (90.000003 and 89.999999 degrees after rounding). Along its
+// edge no double mends both; off the line, away from the band, the two
+// sum to less than 180, and 3 ulp from the line (2 before) there is one
+// where both are within G2's tolerance (certify_ring_points).
+TEST(RingBandCertify, FootWithRightAnglesOnBothSides) {
+  const Domain d =
+      testgen::general::generate_general(testgen::general::Family::comb, 7015, testgen::Transform::offset_1e6)
+          .domain();
+  RingBandOptions without;
+  without.isosceles_partners_below_deg = 0;
+  EXPECT_NO_THROW(bands_and_wedges(d, without));
+}
 
 // A classification that runs out of rounds says where the refinement still
 // went on: square_with_crack's tooth crawl along the slit takes about 1,550
