@@ -122,6 +122,17 @@ void expect_nice_mesh(const Domain& d) {
   EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
 }
 
+// A domain of the generated families (tests/gen/general_gen.hpp).
+Domain generated(testgen::general::Family family, std::uint64_t seed, testgen::Transform transform) {
+  return testgen::general::generate_general(family, seed, transform).domain();
+}
+
+RingBandOptions without_partners() {
+  RingBandOptions options;
+  options.isosceles_partners_below_deg = 0;
+  return options;
+}
+
 // The smallest angle of the bands that bands_and_wedges builds.
 double smallest_band_angle(const Domain& d, const RingBandOptions& options) {
   double smallest = 180;
@@ -141,9 +152,7 @@ double smallest_band_angle(const Domain& d, const RingBandOptions& options) {
 // the teeth that the ring crosses, the letter A until the tooth rule
 // covered the axis-parallel edges of slanted rings.)
 TEST(RingBandSquareStep, Spiral7005NeedsIt) {
-  const Domain d =
-      testgen::general::generate_general(testgen::general::Family::spiral, 7005, testgen::Transform::none)
-          .domain();
+  const Domain d = generated(testgen::general::Family::spiral, 7005, testgen::Transform::none);
   RingBandOptions without;
   without.square_steps = false;
   EXPECT_LT(smallest_band_angle(d, without), 20.0);
@@ -163,12 +172,8 @@ TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
 // degrees. With the isosceles partners (ring_band.cpp) the cut can be
 // isosceles, and every band angle is 20 or more.
 TEST(RingBandPartners, Star2124NeedsThem) {
-  const Domain d =
-      testgen::general::generate_general(testgen::general::Family::star_holes, 2124, testgen::Transform::none)
-          .domain();
-  RingBandOptions without;
-  without.isosceles_partners_below_deg = 0;
-  EXPECT_LT(smallest_band_angle(d, without), 20.0);
+  const Domain d = generated(testgen::general::Family::star_holes, 2124, testgen::Transform::none);
+  EXPECT_LT(smallest_band_angle(d, without_partners()), 20.0);
   EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 20.0);
   expect_nice_mesh(d);
 }
@@ -180,12 +185,8 @@ TEST(RingBandPartners, Star2124NeedsThem) {
 // sum to less than 180, and 3 ulp from the line (2 before) there is one
 // where both are within G2's tolerance (certify_ring_points).
 TEST(RingBandCertify, FootWithRightAnglesOnBothSides) {
-  const Domain d =
-      testgen::general::generate_general(testgen::general::Family::comb, 7015, testgen::Transform::offset_1e6)
-          .domain();
-  RingBandOptions without;
-  without.isosceles_partners_below_deg = 0;
-  EXPECT_NO_THROW(bands_and_wedges(d, without));
+  const Domain d = generated(testgen::general::Family::comb, 7015, testgen::Transform::offset_1e6);
+  EXPECT_NO_THROW(bands_and_wedges(d, without_partners()));
 }
 
 // A classification that runs out of rounds says where the refinement still
