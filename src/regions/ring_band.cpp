@@ -710,16 +710,15 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
 // gets a partner on the other edge at the same distance from v; and so at
 // every vertex below opt_.isosceles_partners_below_deg (comb 1896: without
 // them an angle of 17.5 degrees beside the end A of a 1.7-degree tooth's
-// cut, where the angle is 90.8 degrees). On a cut A B only for cuts of
-// kPartnersOnCutsFrom degrees or more: the acute wedge meshes v A B on the
-// points the band leaves there, and the end intervals of a strip between
-// parallel lines may differ by a factor 1 + 1 / tan^2(theta / 2) at most
-// (4.0 at 60 degrees, 6.8 at 45, 59 at 15), so partners that even them
-// out matter most at wide cuts: star 1823's cut of 60 degrees meshes with
-// them, while debug.dat's of 15 degrees got an angle of 19.4 in the wedge.
+// cut, where the angle is 90.8 degrees). Never on a cut A B: the acute
+// wedge meshes v A B on the points the band leaves there, and the band
+// does not see the wedge's angles. With partners on every cut, star 1823's
+// cut of 60 degrees meshes (no strip fitted its end intervals), but
+// debug.dat's of 15 degrees got an angle of 19.4 in the wedge; with them
+// on cuts of 45 degrees or more, the general census's edge rows of 30-35
+// degrees went from 28.00 to 22.42 (the wedges of their cut corners).
 // Partners go on an edge only where they displace no other point
 // (add_edge_points).
-constexpr double kPartnersOnCutsFrom = 45.0;
 std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
     const std::vector<std::vector<EdgeCandidate>>& cand) const {
   const std::size_t n = ring_edges_.size();
@@ -733,15 +732,13 @@ std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
     if (!(b_.interior_angle_deg(v) < opt_.isosceles_partners_below_deg)) continue;
     const std::size_t in = (k + n - 1) % n;  // the edge into v; edge k leaves it
     const double len_in = start_pos_[in + 1] - start_pos_[in], len_out = start_pos_[k + 1] - start_pos_[k];
-    // At an end of a cut the angle is 90 + theta / 2 (theta the cut's).
-    const bool wide_cut = 2 * (b_.interior_angle_deg(v) - 90) >= kPartnersOnCutsFrom;
-    if (!on_cut(k) || wide_cut)
+    if (!on_cut(k))
       for (const EdgeCandidate& ec : cand[in]) {
         const double d = (1 - ec.t) * len_in;
         if (d < 3 * ec.g && d < 0.45 * len_out)
           partners[k].push_back({d / len_out, ec.g, EdgeCandidate::gap, 0});
       }
-    if (!on_cut(in) || wide_cut)
+    if (!on_cut(in))
       for (const EdgeCandidate& ec : cand[k]) {
         const double d = ec.t * len_out;
         if (d < 3 * ec.g && d < 0.45 * len_in)
