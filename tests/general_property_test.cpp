@@ -395,12 +395,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // (ring_band.cpp, add_edge_points; before, "could not round the points"
   // at a right angle of 90.0004 degrees at a projection; with that alone,
   // comb 7015 got a foot with right angles on both sides, 90.000003 and
-  // 89.999999 degrees, which no rounding mends; it meshes with the
-  // partners below, but the foot's case is open). Stars with holes
-  // 2124 (a vertex of 70.8 degrees) and comb 1896 (the end of a 1.7-degree
-  // tooth's cut) need the isosceles partners (ring_band.cpp,
-  // isosceles_partners; before, refused for angles of 16.8 and 17.5
-  // degrees).
+  // 89.999999 degrees, until certify_ring_points could move points 3 ulp
+  // off the line). Stars with holes 2124 (a vertex of 70.8 degrees) and
+  // comb 1896 (the end of a 1.7-degree tooth's cut) need the isosceles
+  // partners (ring_band.cpp, isosceles_partners; before, refused, the
+  // messages naming angles of 16.8 and 17.5 degrees).
   const std::vector<Case> cases{{Family::slit, 2086},           {Family::star_holes, 2124},
                                 {Family::comb, 1896},           {Family::comb, 5088},
                                 {Family::slit, 5109},           {Family::moderate, 5034},

@@ -1797,8 +1797,8 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
 // triangles, the angles summing to 180) has room only off the line, on the
 // side away from the band, where they sum to less: with 2 ulp there (the
 // limit until 2026-12-20) comb 7015 of the regression domains (offset 1e6)
-// kept one of 90.000003 degrees when its projections stopped moving; 3
-// ulp mend it. Nearest first; a few passes, since a move changes the
+// kept one of 90.000003 degrees when its projections stopped moving (and
+// without the isosceles partners); 3 ulp mend it. Nearest first; a few passes, since a move changes the
 // neighbours' angles by a few ulps too. If a triangle stays obtuse the
 // band is refused.
 void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,

@@ -90,8 +90,8 @@ struct RingBandOptions {
   // At vertices below this angle (degrees), the wanted points of each edge
   // within 3 cells of the vertex get a partner on the other edge at the
   // same distance (ring_band.cpp, isosceles_partners; none on a cut A B):
-  // the band's cut v A B at a vertex below 90 is best isosceles, and the
-  // vertex fans above 90 gain the same symmetry. 0: none.
+  // the band's cut v A B at a vertex below 90 is best isosceles, and above
+  // 90 they mended the end of an acute cut (comb 1896). 0: none.
   double isosceles_partners_below_deg = 135.0;
 };
 
