@@ -297,6 +297,11 @@ class RingBand {
   void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c, std::vector<EdgeCandidate>& partners);
   std::vector<std::vector<EdgeCandidate>> isosceles_partners(
       const std::vector<std::vector<EdgeCandidate>>& cand) const;
+  // Ring edge k is the cut A B of an acute vertex (opt_.cut_segments).
+  bool on_cut(std::size_t k) const {
+    return std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(),
+                              b_.edges[ring_edges_[k]].segment);
+  }
   void build_lower();
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
@@ -723,27 +728,23 @@ std::vector<std::vector<EdgeCandidate>> RingBand::isosceles_partners(
     const std::vector<std::vector<EdgeCandidate>>& cand) const {
   const std::size_t n = ring_edges_.size();
   std::vector<std::vector<EdgeCandidate>> partners(n);
-  auto on_cut = [&](std::size_t k) {
-    return std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(),
-                              b_.edges[ring_edges_[k]].segment);
+  auto len = [&](std::size_t k) { return start_pos_[k + 1] - start_pos_[k]; };
+  // The wanted points of edge `from` mirrored onto edge `to` through their
+  // shared vertex; `from_leaves` says whether that vertex starts `from`.
+  auto mirror = [&](std::size_t from, std::size_t to, bool from_leaves) {
+    if (on_cut(to)) return;
+    for (const EdgeCandidate& ec : cand[from]) {
+      const double d = (from_leaves ? ec.t : 1 - ec.t) * len(from);  // from the vertex
+      if (d < 3 * ec.g && d < 0.45 * len(to))
+        partners[to].push_back({from_leaves ? 1 - d / len(to) : d / len(to), ec.g, EdgeCandidate::gap, 0});
+    }
   };
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t v = b_.edges[ring_edges_[k]].a;
     if (!(b_.interior_angle_deg(v) < opt_.isosceles_partners_below_deg)) continue;
     const std::size_t in = (k + n - 1) % n;  // the edge into v; edge k leaves it
-    const double len_in = start_pos_[in + 1] - start_pos_[in], len_out = start_pos_[k + 1] - start_pos_[k];
-    if (!on_cut(k))
-      for (const EdgeCandidate& ec : cand[in]) {
-        const double d = (1 - ec.t) * len_in;
-        if (d < 3 * ec.g && d < 0.45 * len_out)
-          partners[k].push_back({d / len_out, ec.g, EdgeCandidate::gap, 0});
-      }
-    if (!on_cut(in))
-      for (const EdgeCandidate& ec : cand[k]) {
-        const double d = ec.t * len_out;
-        if (d < 3 * ec.g && d < 0.45 * len_in)
-          partners[in].push_back({1 - d / len_in, ec.g, EdgeCandidate::gap, 0});
-      }
+    mirror(in, k, false);
+    mirror(k, in, true);
   }
   return partners;
 }
@@ -784,8 +785,7 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c,
   // A B at one height for all its intervals: an end interval much shorter
   // than the next leaves no height at which both end triangles are
   // non-obtuse (the funny.dat cut of 59.9 degrees had 0.13 beside 0.75).
-  const bool cut =
-      std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), b_.edges[e].segment);
+  const bool cut = on_cut(k);
   auto point_of = [&](const EdgeCandidate& ec) -> Point {
     const double x = a.x + ec.t * (q.x - a.x), y = a.y + ec.t * (q.y - a.y);
     if (ec.kind == EdgeCandidate::horizontal) return {x, ec.fixed};
@@ -1798,9 +1798,9 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
 // side away from the band, where they sum to less: with 2 ulp there (the
 // limit until 2026-12-20) comb 7015 of the regression domains (offset 1e6)
 // kept one of 90.000003 degrees when its projections stopped moving (and
-// without the isosceles partners); 3 ulp mend it. Nearest first; a few passes, since a move changes the
-// neighbours' angles by a few ulps too. If a triangle stays obtuse the
-// band is refused.
+// without the isosceles partners); 3 ulp mend it. Nearest first; a few
+// passes, since a move changes the neighbours' angles by a few ulps too. If
+// a triangle stays obtuse the band is refused.
 void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
                                    const std::vector<std::int64_t>& used_x) const {
   // Movable point -> its ring edge, or kFree for a fan's ring point (inside
