@@ -5,6 +5,7 @@
 //   -> band triangulations -> assembly -> quality report and guarantees.
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nicemesh/nicemesh.hpp>
 #include <unordered_map>
@@ -135,6 +136,11 @@ Result mesh(const Domain& domain, const Options& options) {
     std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
     for (std::uint32_t v = 0; v < input_boundary.vertices.size(); ++v)
       input_angle.emplace(geometry::key_of(input_boundary.vertices[v]), input_boundary.interior_angle_deg(v));
+    // Name the worst corner (the largest shortfall), not the first one
+    // found: that is where the mesh is furthest from the guarantee.
+    double worst_shortfall = 0, worst_angle = 0;
+    std::size_t below = 0;
+    Point worst_at;
     for (const auto& t : result.mesh.triangles)
       for (int q = 0; q < 3; ++q) {
         const Point& o = result.mesh.vertices[t[q]];
@@ -146,11 +152,22 @@ Result mesh(const Domain& domain, const Options& options) {
         // rounded Steiner points on its legs (offset by 1e6, features of
         // 10: about 1e-8 degrees off); allow G2's 1e-7.
         if (it != input_angle.end()) bound = std::min(bound, it->second - geometry::kRightAngleToleranceDeg);
-        if (a < bound)
-          throw MeshingError("could not keep every angle >= " + std::to_string(kMinAngleGuarantee) +
-                                 " degrees: an angle of " + std::to_string(a) + " at " + format_point(o),
-                             o);
+        if (a >= bound) continue;
+        ++below;
+        if (bound - a > worst_shortfall) {
+          worst_shortfall = bound - a;
+          worst_angle = a;
+          worst_at = o;
+        }
       }
+    if (below > 0) {
+      char what[160];
+      std::snprintf(what, sizeof what, "could not keep every angle >= %g degrees: an angle of %.6f at ",
+                    kMinAngleGuarantee, worst_angle);
+      throw MeshingError(what + format_point(worst_at) + " (the worst of " + std::to_string(below) +
+                             (below == 1 ? " corner" : " corners") + " below the bound)",
+                         worst_at);
+    }
   }
   clock.lap("quality");
   return result;

@@ -270,6 +270,29 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
   EXPECT_EQ(read_text(dir_ / "out/result.node"), node_before);
 }
 
+// The failure policy (issue 3, G6) on a domain the engine cannot mesh with
+// the guarantees: exit 1, a message naming the worst corner and where it
+// is, and no file written. The domain (tests/data/refused) is a generated
+// star with holes that the engine refuses today: its band beside a
+// 63.5-degree vertex keeps at best 19.6 degrees, and a second corner of
+// 19.7 degrees on a mid-edge band, which the message must not name first.
+TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
+  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/star_holes_5004.json";
+  ASSERT_TRUE(fs::exists(input)) << input;
+  make_dir("out");
+  const RunResult result = run({"mesh", input.string(), "-o", "out/star", "--format", "all"});
+  EXPECT_EQ(result.exit_status, 1) << result.err;
+  expect_prefixed(result.err);
+  EXPECT_NE(result.err.find("meshing failed"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("could not keep every angle >= 20"), std::string::npos) << result.err;
+  // The worst corner (19.62 degrees at (-0.943..., 4)), not the 19.69 one
+  // near (-2.27, 5.61) that comes first in the triangle order.
+  EXPECT_NE(result.err.find("an angle of 19.6"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("at (-0.943"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("the worst of 2 corners"), std::string::npos) << result.err;
+  EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
+}
+
 TEST_F(CliTest, DefaultBaseIsInputStemInCurrentDirectory) {
   const fs::path input = write_input("L.poly", kLShapePoly);
   const fs::path work = make_dir("work");
@@ -444,7 +467,8 @@ TEST_F(CliTest, CgshopOrthogonalInstancesMeshNicely) {
     const std::string stem = instance.filename().string().substr(0, instance.filename().string().size() - 5);
     const fs::path out = dir_ / ("out-" + stem);
     make_dir(out.filename().string());
-    const RunResult meshed = run({"mesh", instance.string(), "-o", out.string() + "/", "--format", "json", "-q"});
+    const RunResult meshed =
+        run({"mesh", instance.string(), "-o", out.string() + "/", "--format", "json", "-q"});
     const fs::path base = out / stem;
     if (meshed.exit_status == 0) {
       ++meshed_count;
