@@ -65,6 +65,13 @@ namespace {
 // 445,873 triangles of square_with_crack.txt in 44 s. The fix that the
 // chaos asks for is a band construction for the pocket itself.
 constexpr int kToothGenerations = 1000;
+// Islands of interior cells (Classifier::island_mouth): the staircase
+// edges an island needs before the band leaves at its mouth are split
+// rather than the island demoted, and how near (in the leaf's sides) a
+// band leaf beside the island must come to the main staircase to count as
+// the mouth.
+constexpr std::size_t kLongIsland = 16;
+constexpr double kMouthReach = 2.0;
 static_assert(kToothGenerations < 65535,
               "tooth_generation_ stores 1 + a generation below the limit in 16 bits");
 
@@ -187,6 +194,9 @@ class Classifier {
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
+  std::vector<std::uint32_t> island_mouth(const std::vector<StairEdge>& edges,
+                                          const std::vector<std::vector<std::uint32_t>>& loops,
+                                          const std::vector<std::uint32_t>& by_length) const;
   bool match(const std::vector<StairEdge>& edges, const std::vector<std::vector<std::uint32_t>>& loops,
              std::vector<int>& ring_loop, std::vector<std::uint32_t>& to_split);
   // Whether the box [lo, lo + size]^2 keeps its clearance from every edge
@@ -553,6 +563,11 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
         to_split.insert(to_split.end(), coarse.begin(), coarse.end());
         continue;
       }
+      const std::vector<std::uint32_t> mouth = island_mouth(edges, loops, ls);
+      if (!mouth.empty()) {
+        to_split.insert(to_split.end(), mouth.begin(), mouth.end());
+        continue;
+      }
       for (std::size_t q = 1; q < ls.size(); ++q)
         for (std::uint32_t e : loops[ls[q]]) interior_[edges[e].owner] = 0;
       demoted = true;
@@ -563,6 +578,53 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
   for (std::uint32_t c : leaves_)
     if (band[c] && bad[uf.find(c)]) to_split.push_back(c);
   return !demoted && to_split.empty();
+}
+
+// A long island of interior cells cut off from the ring's main staircase
+// by band leaves of its own size: a channel of the domain whose mouth lies
+// between two vertices, where their clearances (a cell side and a half
+// from a slanted reflex vertex) leave no room for a cell of that size
+// (comb 1290 of the long run: a channel 0.035 wide and 1.6 long, cells of
+// 0.0078, the mouth between two reflex vertices). Demoting the island
+// leaves a band the width of the channel with no staircase in it, and no
+// band triangulation crosses that: "no non-obtuse triangulation" at the
+// mouth. Instead split the band leaves beside the island that come within
+// kMouthReach of their sides of the main staircase: finer cells need
+// proportionally less clearance, and join the island to the main interior
+// through the mouth. Down to a quarter of the island's finest cells, then
+// the island is demoted as before. Islands with fewer than kLongIsland
+// staircase edges (a few cells) are demoted as before: their band is a
+// few cells wide.
+std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>& edges,
+                                                    const std::vector<std::vector<std::uint32_t>>& loops,
+                                                    const std::vector<std::uint32_t>& by_length) const {
+  std::vector<Point> main_points;
+  for (std::uint32_t e : loops[by_length[0]]) main_points.push_back(edges[e].a);
+  const auto by_x = [](const Point& a, const Point& b) { return a.x < b.x; };
+  std::sort(main_points.begin(), main_points.end(), by_x);
+  std::vector<std::uint32_t> mouth;
+  for (std::size_t q = 1; q < by_length.size(); ++q) {
+    const std::vector<std::uint32_t>& island = loops[by_length[q]];
+    if (island.size() < kLongIsland) continue;
+    double finest = std::numeric_limits<double>::infinity();
+    for (std::uint32_t e : island) finest = std::min(finest, qt_.size(qt_.cells()[edges[e].owner].key));
+    for (std::uint32_t e : island) {
+      const std::uint32_t b = edges[e].band_leaf;
+      const double g = qt_.size(qt_.cells()[b].key);
+      if (g < finest / 2) continue;
+      const Point lo = qt_.lower_left(qt_.cells()[b].key);
+      const double r = kMouthReach * g;
+      auto it = std::lower_bound(main_points.begin(), main_points.end(), Point{lo.x - r, 0}, by_x);
+      for (; it != main_points.end() && it->x <= lo.x + g + r; ++it)
+        if (it->y >= lo.y - r && it->y <= lo.y + g + r) {
+          mouth.push_back(b);
+          break;
+        }
+    }
+  }
+  std::sort(mouth.begin(), mouth.end());
+  mouth.erase(std::unique(mouth.begin(), mouth.end()), mouth.end());
+  return mouth;
 }
 
 bool Classifier::tooth_candidate(std::uint32_t c) {
