@@ -193,6 +193,7 @@ class Classifier {
   void stair_edges(std::vector<StairEdge>& out);
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
+  void demote_crawl_ends();
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
   std::vector<std::uint32_t> island_mouth(const std::vector<StairEdge>& edges,
                                           const std::vector<std::vector<std::uint32_t>>& loops,
@@ -580,6 +581,47 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
   return !demoted && to_split.empty();
 }
 
+// Where the generation limit stops a crawl of tooth splits (see
+// kToothGenerations and run), a child of the last split tooth can hang
+// into the band beside the coarse tooth that was not split: an interior
+// cell, finer than that tooth, with band on three sides, one fine cell
+// below the fine staircase. Its side towards the coarse band faces along
+// the ring where the ring is farther away, and the band program found no
+// triangulation there (combs 1575, 1590 and 1659 and slit 1707 of the long
+// run). Demote such a cell: the staircase then runs level from the fine
+// side to the coarse side. Children with interior on two sides or more
+// stay: demoting those opens a bay two fine cells deep beside the wall of
+// the coarse side (combs 5071, 5075 and 5120 of the 1,000-run lost their
+// band so, and square_with_crack.txt's crawl end dropped from 28.1 to 20.3
+// degrees). Done once the split rules have settled (as pinches are), so no
+// rule splits around the demoted cells.
+void Classifier::demote_crawl_ends() {
+  std::vector<std::uint32_t> ends;
+  std::vector<std::uint32_t> around;
+  const auto interior_sides = [&](std::uint32_t n) {
+    int sides = 0;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(n, s, around);
+      if (std::any_of(around.begin(), around.end(), [&](std::uint32_t m) { return interior_[m] != 0; }))
+        ++sides;
+    }
+    return sides;
+  };
+  for (std::uint32_t c : leaves_) {
+    if (!qt_.is_leaf(c) || interior_[c] || !in_domain(c)) continue;
+    if (!tooth_candidate(c) || tooth_trigger(c) < kToothGenerations) continue;
+    const std::uint32_t level = qt_.cells()[c].key.level;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(c, s, nb_);
+      for (std::uint32_t n : nb_)
+        if (interior_[n] && qt_.cells()[n].key.level > level && tooth_generation(n) >= kToothGenerations &&
+            interior_sides(n) <= 1)
+          ends.push_back(n);
+    }
+  }
+  for (std::uint32_t n : ends) interior_[n] = 0;
+}
+
 // A long island of interior cells cut off from the ring's main staircase
 // by band leaves of its own size: a channel of the domain whose mouth lies
 // between two vertices, where their clearances (a cell side and a half
@@ -805,6 +847,7 @@ Classification Classifier::run() {
     bool matched = false;
     reclassify_all_ = true;  // pinches, pockets and islands change interior_
     leaves_ = qt_.leaves();
+    demote_crawl_ends();
     for (int pass = 0; pass < 200; ++pass) {
       remove_pinches(edges, loops);
       if (match(edges, loops, ring_loop, to_split)) {
