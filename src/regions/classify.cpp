@@ -590,11 +590,11 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
 // triangulation there (combs 1575, 1590 and 1659 and slit 1707 of the long
 // run). Demote such a cell: the staircase then runs level from the fine
 // side to the coarse side. Children with interior on two sides or more
-// stay: demoting those opens a bay two fine cells deep beside the wall of
-// the coarse side (combs 5071, 5075 and 5120 of the 1,000-run lost their
-// band so, and square_with_crack.txt's crawl end dropped from 28.1 to 20.3
-// degrees). Done once the split rules have settled (as pinches are), so no
-// rule splits around the demoted cells.
+// stay: demoting those too opened bays two fine cells deep beside the
+// coarse side's wall (with every such child demoted, combs 5071, 5075 and
+// 5120 of the 1,000-run lost their band, and square_with_crack.txt's crawl
+// end dropped from 28.1 to 20.3 degrees). Done once the split rules have
+// settled (as pinches are), so no rule splits around the demoted cells.
 void Classifier::demote_crawl_ends() {
   std::vector<std::uint32_t> ends;
   std::vector<std::uint32_t> around;
