@@ -640,32 +640,51 @@ void Classifier::demote_crawl_ends() {
 std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>& edges,
                                                     const std::vector<std::vector<std::uint32_t>>& loops,
                                                     const std::vector<std::uint32_t>& by_length) const {
-  std::vector<Point> main_points;
-  for (std::uint32_t e : loops[by_length[0]]) main_points.push_back(edges[e].a);
-  const auto by_x = [](const Point& a, const Point& b) { return a.x < b.x; };
-  std::sort(main_points.begin(), main_points.end(), by_x);
-  std::vector<std::uint32_t> mouth;
+  // The band leaves to look at (beside a long island, not below half its
+  // finest cells) and the largest box they search.
+  std::vector<std::uint32_t> beside;
+  double bucket = 0;
   for (std::size_t q = 1; q < by_length.size(); ++q) {
     const std::vector<std::uint32_t>& island = loops[by_length[q]];
     if (island.size() < kLongIsland) continue;
     double finest = std::numeric_limits<double>::infinity();
     for (std::uint32_t e : island) finest = std::min(finest, qt_.size(qt_.cells()[edges[e].owner].key));
     for (std::uint32_t e : island) {
-      const std::uint32_t b = edges[e].band_leaf;
-      const double g = qt_.size(qt_.cells()[b].key);
+      const double g = qt_.size(qt_.cells()[edges[e].band_leaf].key);
       if (g < finest / 2) continue;
-      const Point lo = qt_.lower_left(qt_.cells()[b].key);
-      const double r = kMouthReach * g;
-      auto it = std::lower_bound(main_points.begin(), main_points.end(), Point{lo.x - r, 0}, by_x);
-      for (; it != main_points.end() && it->x <= lo.x + g + r; ++it)
-        if (it->y >= lo.y - r && it->y <= lo.y + g + r) {
-          mouth.push_back(b);
-          break;
-        }
+      beside.push_back(edges[e].band_leaf);
+      bucket = std::max(bucket, (1 + 2 * kMouthReach) * g);
     }
   }
-  std::sort(mouth.begin(), mouth.end());
-  mouth.erase(std::unique(mouth.begin(), mouth.end()), mouth.end());
+  std::vector<std::uint32_t> mouth;
+  if (beside.empty()) return mouth;
+  // The main staircase's vertices in buckets of that box's side: a box
+  // meets at most 2 x 2 of them.
+  const auto cell_of = [bucket](double v) { return static_cast<std::int64_t>(std::floor(v / bucket)); };
+  const auto key = [](std::int64_t i, std::int64_t j) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32 | static_cast<std::uint32_t>(j);
+  };
+  std::unordered_map<std::uint64_t, std::vector<Point>> main_points;
+  for (std::uint32_t e : loops[by_length[0]])
+    main_points[key(cell_of(edges[e].a.x), cell_of(edges[e].a.y))].push_back(edges[e].a);
+  std::sort(beside.begin(), beside.end());
+  beside.erase(std::unique(beside.begin(), beside.end()), beside.end());
+  for (std::uint32_t b : beside) {
+    const double g = qt_.size(qt_.cells()[b].key);
+    const Point lo = qt_.lower_left(qt_.cells()[b].key);
+    const double r = kMouthReach * g;
+    const Point box_lo{lo.x - r, lo.y - r}, box_hi{lo.x + g + r, lo.y + g + r};
+    bool near = false;
+    for (std::int64_t i = cell_of(box_lo.x); i <= cell_of(box_hi.x) && !near; ++i)
+      for (std::int64_t j = cell_of(box_lo.y); j <= cell_of(box_hi.y) && !near; ++j) {
+        const auto it = main_points.find(key(i, j));
+        if (it == main_points.end()) continue;
+        near = std::any_of(it->second.begin(), it->second.end(), [&](const Point& p) {
+          return p.x >= box_lo.x && p.x <= box_hi.x && p.y >= box_lo.y && p.y <= box_hi.y;
+        });
+      }
+    if (near) mouth.push_back(b);
+  }
   return mouth;
 }
 
