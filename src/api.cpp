@@ -5,7 +5,6 @@
 //   -> band triangulations -> assembly -> quality report and guarantees.
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nicemesh/nicemesh.hpp>
 #include <unordered_map>
@@ -58,6 +57,7 @@ class StageClock {
   std::chrono::steady_clock::time_point t0_;
 };
 
+using geometry::format_number;
 using geometry::format_point;
 
 // Largest cell side for the size options: interior triangles have edges up
@@ -160,14 +160,12 @@ Result mesh(const Domain& domain, const Options& options) {
           worst_at = o;
         }
       }
-    if (below > 0) {
-      char what[160];
-      std::snprintf(what, sizeof what, "could not keep every angle >= %g degrees: an angle of %.6f at ",
-                    kMinAngleGuarantee, worst_angle);
-      throw MeshingError(what + format_point(worst_at) + " (the worst of " + std::to_string(below) +
+    if (below > 0)
+      throw MeshingError("could not keep every angle >= " + format_number(kMinAngleGuarantee) +
+                             " degrees: an angle of " + format_number(worst_angle) + " at " +
+                             format_point(worst_at) + " (the worst of " + std::to_string(below) +
                              (below == 1 ? " corner" : " corners") + " below the bound)",
                          worst_at);
-    }
   }
   clock.lap("quality");
   return result;

@@ -607,16 +607,17 @@ void Classifier::demote_crawl_ends() {
     }
     return sides;
   };
+  // leaves_ was just listed (run); a stopped tooth's trigger is at the
+  // limit, so every finer interior leaf beside it is a child of the limit
+  // generation (tooth_trigger takes the smallest generation among them).
   for (std::uint32_t c : leaves_) {
-    if (!qt_.is_leaf(c) || interior_[c] || !in_domain(c)) continue;
+    if (interior_[c] || !in_domain(c)) continue;
     if (!tooth_candidate(c) || tooth_trigger(c) < kToothGenerations) continue;
     const std::uint32_t level = qt_.cells()[c].key.level;
     for (int s = 0; s < 4; ++s) {
       qt_.side_neighbours(c, s, nb_);
       for (std::uint32_t n : nb_)
-        if (interior_[n] && qt_.cells()[n].key.level > level && tooth_generation(n) >= kToothGenerations &&
-            interior_sides(n) <= 1)
-          ends.push_back(n);
+        if (interior_[n] && qt_.cells()[n].key.level > level && interior_sides(n) <= 1) ends.push_back(n);
     }
   }
   for (std::uint32_t n : ends) interior_[n] = 0;
