@@ -277,19 +277,19 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
 // 63.5-degree vertex keeps at best 19.6 degrees, and a second corner of
 // 19.7 degrees on a mid-edge band, which the message must not name first.
 TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
-  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/star_holes_5004.json";
+  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/spike_5007.json";
   ASSERT_TRUE(fs::exists(input)) << input;
   make_dir("out");
-  const RunResult result = run({"mesh", input.string(), "-o", "out/star", "--format", "all"});
+  const RunResult result = run({"mesh", input.string(), "-o", "out/spike", "--format", "all"});
   EXPECT_EQ(result.exit_status, 1) << result.err;
   expect_prefixed(result.err);
   EXPECT_NE(result.err.find("meshing failed"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("could not keep every angle >= 20"), std::string::npos) << result.err;
-  // The worst corner (19.62 degrees at (-0.943..., 4)), not the 19.69 one
-  // near (-2.27, 5.61) that comes first in the triangle order.
-  EXPECT_NE(result.err.find("an angle of 19.6"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("at (-0.943"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("the worst of 2 corners"), std::string::npos) << result.err;
+  // The worst corner (17.09 degrees at (35.46875, 15.24609375)), not the
+  // 17.50 one near (35.531, 15.219) that comes first in the triangle order.
+  EXPECT_NE(result.err.find("an angle of 17.08"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("at (35.46875, 15.24609375)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("the worst of 4 corners"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
 }
 

@@ -405,21 +405,55 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // two teeth was demoted to band whole, and there was no band). Combs
   // 1575 and 1590 and slits 1707 and 5021 (scaled by 1e-6) need the end of
   // a stopped crawl demoted (classify.cpp, demote_crawl_ends; before, no
-  // band beside a fine cell hanging into the band).
-  const std::vector<Case> cases{
-      {Family::comb, 1290},     {Family::comb, 1273},           {Family::comb, 2213},
-      {Family::comb, 1575},     {Family::comb, 1590},           {Family::slit, 1707},
-      {Family::slit, 5021},     {Family::slit, 2086},           {Family::star_holes, 2124},
-      {Family::comb, 1896},     {Family::comb, 5088},           {Family::slit, 5109},
-      {Family::moderate, 5034}, {Family::slit, 5053},           {Family::slit, 5106},
-      {Family::slit, 5090},     {Family::spike, 5005},          {Family::comb, 7006},
-      {Family::comb, 5113},     {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-      {Family::spike, 7000},    {Family::moderate, 1008},       {Family::moderate, 1011},
-      {Family::moderate, 1032}, {Family::moderate, 1065},       {Family::moderate, 1092},
-      {Family::spike, 5000},    {Family::spike, 5010},          {Family::spike, 5011},
-      {Family::spike, 5014},    {Family::spike, 5016},          {Family::spike, 5021},
-      {Family::moderate, 1006}, {Family::moderate, 1024},       {Family::spiral, 7009},
-      {Family::slit, 7002},     {Family::comb, 7014},           {Family::comb, 7015}};
+  // band beside a fine cell hanging into the band). Moderate 1369 and
+  // near-collinear 7009 (both offset by 1e6) and stars with holes 1373
+  // (scaled by 1e-6) and 5004 need the tighter wedge rule of acute vertices
+  // (refine.cpp, kAcuteWedgeCells and kAcuteTipKeepOut; before, angles of
+  // 19.1, 18.4 and 19.6 degrees beside vertices of 60 to 66 degrees, and
+  // no band for 7009).
+  const std::vector<Case> cases{{Family::moderate, 1369},
+                                {Family::near_collinear, 7009},
+                                {Family::star_holes, 1373},
+                                {Family::star_holes, 5004},
+                                {Family::comb, 1290},
+                                {Family::comb, 1273},
+                                {Family::comb, 2213},
+                                {Family::comb, 1575},
+                                {Family::comb, 1590},
+                                {Family::slit, 1707},
+                                {Family::slit, 5021},
+                                {Family::slit, 2086},
+                                {Family::star_holes, 2124},
+                                {Family::comb, 1896},
+                                {Family::comb, 5088},
+                                {Family::slit, 5109},
+                                {Family::moderate, 5034},
+                                {Family::slit, 5053},
+                                {Family::slit, 5106},
+                                {Family::slit, 5090},
+                                {Family::spike, 5005},
+                                {Family::comb, 7006},
+                                {Family::comb, 5113},
+                                {Family::near_collinear, 7006},
+                                {Family::near_collinear, 7003},
+                                {Family::spike, 7000},
+                                {Family::moderate, 1008},
+                                {Family::moderate, 1011},
+                                {Family::moderate, 1032},
+                                {Family::moderate, 1065},
+                                {Family::moderate, 1092},
+                                {Family::spike, 5000},
+                                {Family::spike, 5010},
+                                {Family::spike, 5011},
+                                {Family::spike, 5014},
+                                {Family::spike, 5016},
+                                {Family::spike, 5021},
+                                {Family::moderate, 1006},
+                                {Family::moderate, 1024},
+                                {Family::spiral, 7009},
+                                {Family::slit, 7002},
+                                {Family::comb, 7014},
+                                {Family::comb, 7015}};
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

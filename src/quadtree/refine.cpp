@@ -6,6 +6,27 @@
 #include "geometry/predicates.hpp"
 
 namespace nicemesh::quadtree {
+namespace {
+
+// The wedge rule of acute vertices (FeatureTree::acute_wedge_too_coarse):
+// cells beside both edges at distance d from the vertex are at most
+// kAcuteWedgeCells * d * tan(theta / 2), beyond kAcuteTipKeepOut of the
+// shorter edge. With 0.7 and a quarter, vertices of 60 to 66 degrees kept
+// cells as large as the cut vAB itself up to the tip region, and the band
+// between AB and the staircase was two cells deep there, with angles of 19
+// degrees at best (stars with holes 5004: a 63.5-degree vertex, cells of
+// 0.25, the staircase 0.55 from the leg point A, 19.6 degrees; moderate
+// 1369, a 65.8-degree vertex, 19.1). Measured on the nine domains refused
+// by the property runs before: a keep-out of an eighth meshes moderate
+// 1369 and near-collinear 7009, and with 0.5 as well stars with holes 1373
+// and 5004 (0.5 with a quarter: not 5004; a sixteenth: the same four). On
+// the 37 CGAL-table files 2.4 % more triangles in all, the median ratio and
+// every smallest angle unchanged; the census's acute 45-89 row 28.50 ->
+// 28.23 degrees, its worst row unchanged.
+constexpr double kAcuteWedgeCells = 0.5;
+constexpr double kAcuteTipKeepOut = 0.125;
+
+}  // namespace
 
 using detail::squared_distance_segment_box;
 using detail::squared_distance_to_segment;
@@ -19,9 +40,9 @@ FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& 
   for (std::uint32_t e = 0; e < root.edges; ++e) pool_.push_back(e);
   for (std::uint32_t v = 0; v < root.verts; ++v) pool_.push_back(v);
   status_.push_back(CentreStatus::unknown);
-  // Acute vertices, for acute_wedge_too_coarse. The tip (within a quarter
-  // of the shorter edge) is left to the band's cut, else the rule would
-  // refine towards the vertex without end.
+  // Acute vertices, for acute_wedge_too_coarse. The tip (within
+  // kAcuteTipKeepOut of the shorter edge) is left to the band's cut, else
+  // the rule would refine towards the vertex without end.
   acute_tips_.assign(boundary_.vertices.size(), AcuteTip{});
   for (std::uint32_t v = 0; v < boundary_.vertices.size(); ++v) {
     const double theta = boundary_.interior_angle_deg(v);
@@ -29,8 +50,9 @@ FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& 
     const Point& p = boundary_.vertices[v];
     const Point& u = boundary_.vertices[boundary_.edges[boundary_.prev_edge[v]].a];
     const Point& w = boundary_.vertices[boundary_.edges[boundary_.next_edge[v]].b];
-    acute_tips_[v] = {std::tan(theta * (3.14159265358979323846 / 360.0)),
-                      0.25 * std::min(std::hypot(u.x - p.x, u.y - p.y), std::hypot(w.x - p.x, w.y - p.y))};
+    acute_tips_[v] = {
+        std::tan(theta * (3.14159265358979323846 / 360.0)),
+        kAcuteTipKeepOut * std::min(std::hypot(u.x - p.x, u.y - p.y), std::hypot(w.x - p.x, w.y - p.y))};
   }
   tree.on_split = [this](std::uint32_t p, const std::array<std::uint32_t, 4>& kids) { on_split(p, kids); };
   reserve_for_max_cell();
@@ -96,9 +118,10 @@ void FeatureTree::on_split(std::uint32_t parent, const std::array<std::uint32_t,
 // Inside the wedge of an acute vertex the two edges are adjacent, so the
 // clearance rule never separates them; away from the vertex they are as
 // good as non-adjacent. A cell at distance d >= g from the vertex that sees
-// both edges is split while g > 0.7 d tan(theta / 2): the wedge is then wide
-// enough for interior cells between the two edge bands, and the band
-// construction only has to cut off the tip (paper section 6.1).
+// both edges is split while g > kAcuteWedgeCells * d * tan(theta / 2) (and
+// d is beyond the tip, kAcuteTipKeepOut): the wedge is then wide enough for
+// interior cells between the two edge bands, and the band construction
+// only has to cut off the tip (paper section 6.1).
 bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::uint32_t f) const {
   const auto& ee = boundary_.edges[e];
   const auto& fe = boundary_.edges[f];
@@ -118,7 +141,7 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
   const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
   const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
   const double d = std::hypot(dx, dy);
-  return d >= g && d >= tip.keep_out && g > 0.7 * d * tip.half_tan;
+  return d >= g && d >= tip.keep_out && g > kAcuteWedgeCells * d * tip.half_tan;
 }
 
 bool FeatureTree::wants_split(std::uint32_t c) {
