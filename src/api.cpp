@@ -38,7 +38,13 @@ constexpr double kMinAngleGuarantee = 20.0;
 // of 45 to 47 degrees were the refused ones; 89.9 loses vertex cases);
 // 200 moderate domains 179 with 40 and 60, 140 of every family 64 / 65,
 // shared-data files 31 / 32. Before those changes, 60 had meshed 67
-// instead of 69 of 280 generated domains.
+// instead of 69 of 280 generated domains. Measured again in session 19
+// (with the foot splits of acute_cut.cpp): of the eleven domains the
+// property runs refused, 65 meshes seven and 70 eight (vertices of 60 to
+// 66 degrees whose band was two cells deep above the vertex), and the 37
+// CGAL-table files all mesh; but the census's 2:1 rows lose 2 cases with
+// 65 and 4 with 70 (trapezoid corners of 60 to 68 degrees: no strip for
+// the wedge, or angles below 20), their worst 23.50 -> 21.95. Kept at 60.
 constexpr double kCutAcuteBelow = 60.0;
 
 class StageClock {

@@ -12,6 +12,7 @@
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
+#include "geometry/triangle_quality.hpp"
 #include "regions/acute_wedge.hpp"
 
 namespace nicemesh::regions {
@@ -31,6 +32,66 @@ using EdgeKey = std::array<std::uint64_t, 4>;
 EdgeKey edge_key(const Point& p, const Point& q) {
   const geometry::PointKey a = geometry::key_of(p), b = geometry::key_of(q);
   return {a.x, a.y, b.x, b.y};
+}
+
+// The acute wedge's strips (acute_wedge.cpp) run parallel to AB, so one
+// strip height has to suit both ends of AB: at an end with a short interval
+// f0 f1 the leg point must not pass under f1 (the height is below |f0 f1|
+// over the tangent of the leg's part of the angle), at an end with a long
+// interval the triangle over it must not be obtuse at its apex on the leg
+// (the height is above about |f0 f1| / 2). Near 60 degrees, where the
+// wedge is about as wide as it is tall, uneven intervals can leave no strip
+// at all (stars with holes 1823 of the long property run: 59.96 degrees,
+// nine intervals of 0.16 down to 0.04 of AB). Such an AB gets more points:
+// a band triangle p q X on an interval is split at the foot F of X into
+// p F X and F q X, right-angled at F (within G2's rounding tolerance),
+// whose other angles are those of p and q and their complements, and F is
+// one more far point of the wedge (1823: 30.3 degrees in the wedge after
+// one split). Tried only where the wedge fails on the band's points,
+// on the kFootSplitTries longest intervals whose split keeps
+// kFootSplitMinAngle (G3's c), and kept where the smaller of the split's
+// and the wedge's smallest angles is largest; where no single split meshes
+// the wedge, the longest interval is split and the search goes on, up to
+// kMaxFootSplits points. The feet fall where the band's apexes are, not in
+// the middle: with a cut below 70 degrees instead of 60 the census's
+// trapezoid corner of 68 degrees (thirteen intervals, 0.03 of AB at one end
+// and 0.17 at the other) still had no strip after four splits (the 0.17
+// became 0.05 and 0.12), though two midpoint splits would mesh it; so the
+// cut stays below 60 (api.cpp, kCutAcuteBelow).
+constexpr std::size_t kFootSplitTries = 8;
+constexpr int kMaxFootSplits = 4;
+constexpr double kFootSplitMinAngle = 20;
+
+struct FootSplit {
+  std::size_t band = 0, triangle = 0;  // the split band triangle
+  int side = 0;                        // its corner at p (corners side, side + 1 are p, q)
+  Point foot;
+  double min_angle = -1;  // the smaller of the two new triangles' smallest angles
+};
+
+// The band triangle on the interval p q of AB, split at the foot of its
+// apex; min_angle < 0 if there is none or a new triangle is not nice.
+FootSplit foot_split(const std::vector<BandResult>& bands, std::size_t band, const Point& p, const Point& q) {
+  FootSplit out;
+  const auto& tris = bands[band].triangles;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const Point &u = tris[t][i], &w = tris[t][(i + 1) % 3];
+      if (!((u == p && w == q) || (u == q && w == p))) continue;
+      const Point& x = tris[t][(i + 2) % 3];
+      const double dx = w.x - u.x, dy = w.y - u.y;
+      const double f = ((x.x - u.x) * dx + (x.y - u.y) * dy) / (dx * dx + dy * dy);
+      if (!(f > 0 && f < 1)) return out;
+      const Point foot{u.x + f * dx, u.y + f * dy};
+      if (foot == u || foot == w) return out;
+      constexpr auto kTolerance = geometry::RightAngles::within_tolerance;
+      const double a1 = geometry::nice_min_angle(u, foot, x, -1, kTolerance);
+      const double a2 = geometry::nice_min_angle(foot, w, x, -1, kTolerance);
+      if (a1 < 0 || a2 < 0) return out;
+      out = {band, t, i, foot, std::min(a1, a2)};
+      return out;
+    }
+  return out;
 }
 
 }  // namespace
@@ -124,16 +185,19 @@ BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary&
   for (std::uint32_t e = 0; e < rb.edges.size(); ++e) edge_of_segment[rb.edges[e].segment] = e;
 
   // The points the reduced mesh put on each AB; those pieces leave the
-  // bands (AB is inside the input domain).
+  // bands (AB is inside the input domain). Which band put them there: the
+  // band whose triangles a foot split changes.
   std::vector<std::vector<Point>> on_ab(cuts.size());
-  for (BandResult& band : bands) {
-    auto& pieces = band.ring_pieces;
+  std::vector<std::size_t> band_of_cut(cuts.size(), 0);
+  for (std::size_t bi = 0; bi < bands.size(); ++bi) {
+    auto& pieces = bands[bi].ring_pieces;
     const auto keep =
         std::stable_partition(pieces.begin(), pieces.end(), [&](const BandResult::RingPiece& piece) {
           const int k = cut_of_segment[rb.edges[piece.edge].segment];
           if (k < 0) return true;
           on_ab[static_cast<std::size_t>(k)].push_back(piece.a);
           on_ab[static_cast<std::size_t>(k)].push_back(piece.b);
+          band_of_cut[static_cast<std::size_t>(k)] = bi;
           return false;
         });
     pieces.erase(keep, pieces.end());
@@ -150,7 +214,50 @@ BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary&
       throw MeshingError("internal: the band's points on the cut A B of the acute vertex at " +
                              geometry::format_point(cut.v) + " do not run from A to B",
                          cut.v);
-    const AcuteWedge wedge = acute_vertex_wedge(cut.v, ab);
+    AcuteWedge wedge = acute_vertex_wedge(cut.v, ab);
+    // No strip plan on the band's points: split band triangles on AB at the
+    // feet of their apexes (see kFootSplitTries).
+    for (int round = 0; round < kMaxFootSplits && wedge.min_angle_off_apex < 0; ++round) {
+      std::vector<std::size_t> order(ab.size() - 1);
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+        return length(ab[i], ab[i + 1]) > length(ab[j], ab[j + 1]);
+      });
+      FootSplit best, longest;
+      std::size_t best_at = 0, longest_at = 0, tried = 0;
+      for (const std::size_t i : order) {
+        if (tried == kFootSplitTries) break;
+        FootSplit split = foot_split(bands, band_of_cut[k], ab[i], ab[i + 1]);
+        if (split.min_angle < kFootSplitMinAngle) continue;  // e.g. a half of an earlier split
+        ++tried;
+        if (longest.min_angle < 0) {
+          longest = split;
+          longest_at = i;
+        }
+        std::vector<Point> trial(ab);
+        trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(i + 1), split.foot);
+        AcuteWedge trial_wedge = acute_vertex_wedge(cut.v, trial);
+        if (trial_wedge.min_angle_off_apex < 0) continue;
+        split.min_angle = std::min(split.min_angle, trial_wedge.min_angle_off_apex);
+        if (split.min_angle > best.min_angle) {
+          best = split;
+          best_at = i;
+          wedge = std::move(trial_wedge);
+        }
+      }
+      // None meshes the wedge alone: split the longest interval and go on.
+      if (best.min_angle < 0) {
+        best = longest;
+        best_at = longest_at;
+      }
+      if (best.min_angle < 0) break;
+      auto& tris = bands[best.band].triangles;
+      const std::array<Point, 3> t = tris[best.triangle];
+      const Point &u = t[best.side], &w = t[(best.side + 1) % 3], &x = t[(best.side + 2) % 3];
+      tris[best.triangle] = {u, best.foot, x};
+      tris.push_back({best.foot, w, x});
+      ab.insert(ab.begin() + static_cast<std::ptrdiff_t>(best_at + 1), best.foot);
+    }
     if (wedge.min_angle_off_apex < 0)
       throw MeshingError("could not mesh the cut v A B of the acute vertex at " +
                              geometry::format_point(cut.v) + " (interior angle " +
