@@ -22,7 +22,11 @@ namespace {
 // and 5004 (0.5 with a quarter: not 5004; a sixteenth: the same four). On
 // the 37 CGAL-table files 2.4 % more triangles in all, the median ratio and
 // every smallest angle unchanged; the census's acute 45-89 row 28.50 ->
-// 28.23 degrees, its worst row unchanged.
+// 28.23 degrees, its worst row unchanged. The long run of 10,003: 1369 and
+// 1373 mesh, but stars with holes 1359 and moderate 2391, beside vertices
+// of 62 degrees, are refused with it (19.6 and 14.5 degrees; they meshed
+// before): the rule moves the staircase near such tips, it does not give
+// the band a construction for them.
 constexpr double kAcuteWedgeCells = 0.5;
 constexpr double kAcuteTipKeepOut = 0.125;
 
