@@ -273,9 +273,9 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
 // The failure policy (issue 3, G6) on a domain the engine cannot mesh with
 // the guarantees: exit 1, a message naming the worst corner and where it
 // is, and no file written. The domain (tests/data/refused) is a generated
-// star with holes that the engine refuses today: its band beside a
-// 63.5-degree vertex keeps at best 19.6 degrees, and a second corner of
-// 19.7 degrees on a mid-edge band, which the message must not name first.
+// spiky star that the engine refuses today: 4 corners fall below 20
+// degrees, the worst (17.09) is not the first in the triangle order, and
+// the message must name the worst.
 TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
   const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/spike_5007.json";
   ASSERT_TRUE(fs::exists(input)) << input;
