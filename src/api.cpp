@@ -126,7 +126,7 @@ Result mesh(const Domain& domain, const Options& options) {
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
     bands.push_back(general[r] ? regions::ring_band(tree, r, cls.stairs[r], band_options)
                                : regions::rectilinear_band(tree, r, cls.stairs[r]));
-  regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands);
+  regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands, kMinAngleGuarantee);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
 

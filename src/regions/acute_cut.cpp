@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -48,8 +49,8 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // whose other angles are those of p and q and their complements, and F is
 // one more far point of the wedge (1823: 30.3 degrees in the wedge after
 // one split). Tried only where the wedge fails on the band's points,
-// on the kFootSplitTries longest intervals whose split keeps
-// kFootSplitMinAngle (G3's c), and kept where the smaller of the split's
+// on the kFootSplitTries longest intervals whose split keeps G3's bound
+// (mesh_acute_cuts' min_angle_deg), and kept where the smaller of the split's
 // and the wedge's smallest angles is largest; where no single split meshes
 // the wedge, the longest interval is split and the search goes on, up to
 // kMaxFootSplits points. The feet fall where the band's apexes are, not in
@@ -60,38 +61,106 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // cut stays below 60 (api.cpp, kCutAcuteBelow).
 constexpr std::size_t kFootSplitTries = 8;
 constexpr int kMaxFootSplits = 4;
-constexpr double kFootSplitMinAngle = 20;
+
+// The band triangles on AB, by their directed edge there: the triangle's
+// index in the band and its corner at the edge's first end.
+using TrianglesOnCut = std::map<EdgeKey, std::pair<std::size_t, int>>;
+
+TrianglesOnCut triangles_on_cut(const BandResult& band, const std::vector<Point>& ab) {
+  std::set<EdgeKey> intervals;
+  for (std::size_t i = 0; i + 1 < ab.size(); ++i) {
+    intervals.insert(edge_key(ab[i], ab[i + 1]));
+    intervals.insert(edge_key(ab[i + 1], ab[i]));
+  }
+  TrianglesOnCut out;
+  for (std::size_t t = 0; t < band.triangles.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      const EdgeKey key = edge_key(band.triangles[t][i], band.triangles[t][(i + 1) % 3]);
+      if (intervals.count(key) != 0) out.emplace(key, std::make_pair(t, i));
+    }
+  return out;
+}
 
 struct FootSplit {
-  std::size_t band = 0, triangle = 0;  // the split band triangle
-  int side = 0;                        // its corner at p (corners side, side + 1 are p, q)
+  std::size_t triangle = 0;  // the split band triangle
+  int side = 0;              // its corner at the interval's first end (in the triangle's order)
   Point foot;
   double min_angle = -1;  // the smaller of the two new triangles' smallest angles
 };
 
 // The band triangle on the interval p q of AB, split at the foot of its
 // apex; min_angle < 0 if there is none or a new triangle is not nice.
-FootSplit foot_split(const std::vector<BandResult>& bands, std::size_t band, const Point& p, const Point& q) {
+FootSplit foot_split(const BandResult& band, const TrianglesOnCut& on_cut, const Point& p, const Point& q) {
   FootSplit out;
-  const auto& tris = bands[band].triangles;
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int i = 0; i < 3; ++i) {
-      const Point &u = tris[t][i], &w = tris[t][(i + 1) % 3];
-      if (!((u == p && w == q) || (u == q && w == p))) continue;
-      const Point& x = tris[t][(i + 2) % 3];
-      const double dx = w.x - u.x, dy = w.y - u.y;
-      const double f = ((x.x - u.x) * dx + (x.y - u.y) * dy) / (dx * dx + dy * dy);
-      if (!(f > 0 && f < 1)) return out;
-      const Point foot{u.x + f * dx, u.y + f * dy};
-      if (foot == u || foot == w) return out;
-      constexpr auto kTolerance = geometry::RightAngles::within_tolerance;
-      const double a1 = geometry::nice_min_angle(u, foot, x, -1, kTolerance);
-      const double a2 = geometry::nice_min_angle(foot, w, x, -1, kTolerance);
-      if (a1 < 0 || a2 < 0) return out;
-      out = {band, t, i, foot, std::min(a1, a2)};
-      return out;
+  auto it = on_cut.find(edge_key(p, q));
+  if (it == on_cut.end()) it = on_cut.find(edge_key(q, p));
+  if (it == on_cut.end()) return out;
+  const auto [t, i] = it->second;
+  const std::array<Point, 3>& tri = band.triangles[t];
+  const Point &u = tri[i], &w = tri[(i + 1) % 3], &x = tri[(i + 2) % 3];
+  const double f = detail::foot_parameter(x, u, w);
+  if (!(f > 0 && f < 1)) return out;
+  const Point foot{u.x + f * (w.x - u.x), u.y + f * (w.y - u.y)};
+  if (foot == u || foot == w) return out;
+  constexpr auto kTolerance = geometry::RightAngles::within_tolerance;
+  const double a1 = geometry::nice_min_angle(u, foot, x, -1, kTolerance);
+  const double a2 = geometry::nice_min_angle(foot, w, x, -1, kTolerance);
+  if (a1 < 0 || a2 < 0) return out;
+  return {t, i, foot, std::min(a1, a2)};
+}
+
+// The wedge of the cut at v on the band's points `ab`; where it has no
+// strip plan, band triangles on AB are split at the feet of their apexes
+// (see kFootSplitTries), and `band` and `ab` keep the splits made.
+AcuteWedge wedge_with_foot_splits(const Point& v, std::vector<Point>& ab, BandResult& band,
+                                  double min_angle_deg) {
+  AcuteWedge wedge = acute_vertex_wedge(v, ab);
+  if (wedge.min_angle_off_apex >= 0) return wedge;
+  TrianglesOnCut on_cut = triangles_on_cut(band, ab);
+  for (int round = 0; round < kMaxFootSplits && wedge.min_angle_off_apex < 0; ++round) {
+    std::vector<std::size_t> order(ab.size() - 1);
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+      return length(ab[i], ab[i + 1]) > length(ab[j], ab[j + 1]);
+    });
+    FootSplit best, longest;
+    std::size_t best_at = 0, longest_at = 0, tried = 0;
+    for (const std::size_t i : order) {
+      if (tried == kFootSplitTries) break;
+      FootSplit split = foot_split(band, on_cut, ab[i], ab[i + 1]);
+      if (split.min_angle < min_angle_deg) continue;  // e.g. a half of an earlier split
+      ++tried;
+      if (longest.min_angle < 0) {
+        longest = split;
+        longest_at = i;
+      }
+      std::vector<Point> trial(ab);
+      trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(i + 1), split.foot);
+      AcuteWedge trial_wedge = acute_vertex_wedge(v, trial);
+      if (trial_wedge.min_angle_off_apex < 0) continue;
+      split.min_angle = std::min(split.min_angle, trial_wedge.min_angle_off_apex);
+      if (split.min_angle > best.min_angle) {
+        best = split;
+        best_at = i;
+        wedge = std::move(trial_wedge);
+      }
     }
-  return out;
+    // None meshes the wedge alone: split the longest interval and go on.
+    if (best.min_angle < 0) {
+      best = longest;
+      best_at = longest_at;
+    }
+    if (best.min_angle < 0) break;
+    const std::array<Point, 3> t = band.triangles[best.triangle];
+    const Point &u = t[best.side], &w = t[(best.side + 1) % 3], &x = t[(best.side + 2) % 3];
+    on_cut.erase(edge_key(u, w));
+    band.triangles[best.triangle] = {u, best.foot, x};
+    on_cut.emplace(edge_key(u, best.foot), std::make_pair(best.triangle, 0));
+    on_cut.emplace(edge_key(best.foot, w), std::make_pair(band.triangles.size(), 0));
+    band.triangles.push_back({best.foot, w, x});
+    ab.insert(ab.begin() + static_cast<std::ptrdiff_t>(best_at + 1), best.foot);
+  }
+  return wedge;
 }
 
 }  // namespace
@@ -175,7 +244,8 @@ ReducedDomain cut_acute_vertices(const detail::ValidDomain& vd, const std::vecto
 }
 
 BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary& rb,
-                           const std::vector<AcuteCut>& cuts, std::vector<BandResult>& bands) {
+                           const std::vector<AcuteCut>& cuts, std::vector<BandResult>& bands,
+                           double min_angle_deg) {
   BandResult out;
   if (cuts.empty()) return out;
   const std::size_t num_segments = reduced.domain.segments.size();
@@ -214,50 +284,7 @@ BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary&
       throw MeshingError("internal: the band's points on the cut A B of the acute vertex at " +
                              geometry::format_point(cut.v) + " do not run from A to B",
                          cut.v);
-    AcuteWedge wedge = acute_vertex_wedge(cut.v, ab);
-    // No strip plan on the band's points: split band triangles on AB at the
-    // feet of their apexes (see kFootSplitTries).
-    for (int round = 0; round < kMaxFootSplits && wedge.min_angle_off_apex < 0; ++round) {
-      std::vector<std::size_t> order(ab.size() - 1);
-      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-        return length(ab[i], ab[i + 1]) > length(ab[j], ab[j + 1]);
-      });
-      FootSplit best, longest;
-      std::size_t best_at = 0, longest_at = 0, tried = 0;
-      for (const std::size_t i : order) {
-        if (tried == kFootSplitTries) break;
-        FootSplit split = foot_split(bands, band_of_cut[k], ab[i], ab[i + 1]);
-        if (split.min_angle < kFootSplitMinAngle) continue;  // e.g. a half of an earlier split
-        ++tried;
-        if (longest.min_angle < 0) {
-          longest = split;
-          longest_at = i;
-        }
-        std::vector<Point> trial(ab);
-        trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(i + 1), split.foot);
-        AcuteWedge trial_wedge = acute_vertex_wedge(cut.v, trial);
-        if (trial_wedge.min_angle_off_apex < 0) continue;
-        split.min_angle = std::min(split.min_angle, trial_wedge.min_angle_off_apex);
-        if (split.min_angle > best.min_angle) {
-          best = split;
-          best_at = i;
-          wedge = std::move(trial_wedge);
-        }
-      }
-      // None meshes the wedge alone: split the longest interval and go on.
-      if (best.min_angle < 0) {
-        best = longest;
-        best_at = longest_at;
-      }
-      if (best.min_angle < 0) break;
-      auto& tris = bands[best.band].triangles;
-      const std::array<Point, 3> t = tris[best.triangle];
-      const Point &u = t[best.side], &w = t[(best.side + 1) % 3], &x = t[(best.side + 2) % 3];
-      tris[best.triangle] = {u, best.foot, x};
-      tris.push_back({best.foot, w, x});
-      ab.insert(ab.begin() + static_cast<std::ptrdiff_t>(best_at + 1), best.foot);
-    }
+    const AcuteWedge wedge = wedge_with_foot_splits(cut.v, ab, bands[band_of_cut[k]], min_angle_deg);
     if (wedge.min_angle_off_apex < 0)
       throw MeshingError("could not mesh the cut v A B of the acute vertex at " +
                              geometry::format_point(cut.v) + " (interior angle " +

@@ -64,8 +64,12 @@ ReducedDomain cut_acute_vertices(const detail::ValidDomain& vd, const std::vecto
 // reduced bands' ring pieces on each AB out of `bands` (AB is inside the
 // input domain) and returns the wedges' triangles with their ring pieces on
 // the legs. `reduced_boundary` is the reduced domain's Boundary (ring
-// piece edges index it). Throws MeshingError at v if a wedge fails.
+// piece edges index it). Where a wedge has no strip plan on a band's
+// points, triangles of that band on AB are split at the feet of their
+// apexes (acute_cut.cpp), none below min_angle_deg (G3's c). Throws
+// MeshingError at v if a wedge fails.
 BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary& reduced_boundary,
-                           const std::vector<AcuteCut>& cuts, std::vector<BandResult>& bands);
+                           const std::vector<AcuteCut>& cuts, std::vector<BandResult>& bands,
+                           double min_angle_deg);
 
 }  // namespace nicemesh::regions

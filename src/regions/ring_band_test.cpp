@@ -102,7 +102,7 @@ std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions option
   std::vector<BandResult> bands;
   for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
     bands.push_back(ring_band(tree, r, cls.stairs[r], options));
-  mesh_acute_cuts(reduced, boundary, cuts, bands);
+  mesh_acute_cuts(reduced, boundary, cuts, bands, 20.0);  // api.cpp's kMinAngleGuarantee
   return bands;
 }
 
