@@ -30,6 +30,10 @@ namespace {
 constexpr double kAcuteWedgeCells = 0.5;
 constexpr double kAcuteTipKeepOut = 0.125;
 
+// A vertex of a straight chain (FeatureTree::straight_chain) is within this
+// many degrees of 180.
+constexpr double kStraightChainDeviationDeg = 30.0;
+
 }  // namespace
 
 using detail::squared_distance_segment_box;
@@ -44,6 +48,7 @@ FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& 
   for (std::uint32_t e = 0; e < root.edges; ++e) pool_.push_back(e);
   for (std::uint32_t v = 0; v < root.verts; ++v) pool_.push_back(v);
   status_.push_back(CentreStatus::unknown);
+  slanted_ring_ = boundary_.slanted_rings();
   // Acute vertices, for acute_wedge_too_coarse. The tip (within
   // kAcuteTipKeepOut of the shorter edge) is left to the band's cut, else
   // the rule would refine towards the vertex without end.
@@ -148,9 +153,69 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
   return d >= g && d >= tip.keep_out && g > kAcuteWedgeCells * d * tip.half_tan;
 }
 
+// The split rules below keep one vertex, or two adjacent edges, per cell
+// neighbourhood: vertices 1.5 cell sides apart at least, and so cells of
+// about a sixth of the edge length where a polygon draws a curve with short
+// edges, although nothing there is close to anything else but its ring
+// neighbours (the paper's local feature size at such a vertex is the edge
+// length). A neighbourhood that holds only a nearly straight chain is left
+// alone: consecutive edges of one ring, each at least
+// straight_chain_edge_cells sides long, every vertex between two of them
+// within kStraightChainDeviationDeg of straight. With edges of 3 sides at
+// least the neighbourhood (4 sides wide) holds at most two vertices of the
+// chain. Only on rings with a slanted edge (the general band program, which
+// fans every vertex above 90 degrees); rect_band's census assumes the split
+// rules. The length is about room between the classifier's clearances at
+// the two ends (ClassifyOptions: 1 cell at convex slanted vertices, 1.5 at
+// reflex ones) for a level piece of staircase. Measured on regular n-gons,
+// edges of 1.57 to 7.5: edges of 3.1 to 3.8 cells mesh, and edges of 1.6
+// to 2.5 cells (a rule of 1.5 or 1.6) gave bands with no non-obtuse
+// triangulation (400-gon, the 50-gon holes of the disk5000 benchmark) or
+// angles of 7.9 degrees (5,000-gon). With 3 cells at reflex vertices too,
+// five near-collinear domains of the long run of 10,003 were refused for
+// angles of 18 to 19.9 degrees at staircase notches between vertices that
+// alternate between 179.99 and 180.01 degrees (1496 1713 1827 2110 2218;
+// 1713: an edge of 3.6 cells); with 4 they mesh.
+bool FeatureTree::straight_chain(std::uint32_t c, std::span<const std::uint32_t> el) const {
+  const double min_edge_cells = options_.straight_chain_edge_cells;
+  if (min_edge_cells <= 0 || el.size() < 2) return false;
+  const auto& b = boundary_;
+  const std::uint32_t ring = b.edges[el[0]].ring;
+  if (!slanted_ring_[ring]) return false;
+  for (std::uint32_t e : el)
+    if (b.edges[e].ring != ring) return false;
+  const auto listed = [&](std::uint32_t e) { return std::find(el.begin(), el.end(), e) != el.end(); };
+  const auto before = [&](std::uint32_t e) { return b.prev_edge[b.edges[e].a]; };
+  // The chain's first edge; a whole ring in the list is no chain.
+  std::uint32_t first = el[0];
+  for (std::size_t steps = 0; listed(before(first)); ++steps) {
+    if (steps == el.size()) return false;
+    first = before(first);
+  }
+  const double g = tree.size(tree.cells()[c].key);
+  const auto reflex = [&](std::uint32_t v) {
+    return geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
+                              b.vertices[b.edges[b.next_edge[v]].b]) < 0;
+  };
+  std::size_t length = 0;
+  for (std::uint32_t e = first;; e = b.next_edge[b.edges[e].b]) {
+    ++length;
+    const Point& p = b.vertices[b.edges[e].a];
+    const Point& q = b.vertices[b.edges[e].b];
+    const bool at_reflex = reflex(b.edges[e].a) || reflex(b.edges[e].b);
+    const double min_edge = (at_reflex ? options_.straight_chain_reflex_edge_cells : min_edge_cells) * g;
+    if (std::hypot(q.x - p.x, q.y - p.y) < min_edge) return false;
+    if (!listed(b.next_edge[b.edges[e].b])) break;
+    if (std::fabs(b.interior_angle_deg(b.edges[e].b) - 180.0) > kStraightChainDeviationDeg) return false;
+  }
+  // Every listed edge on the chain (not two chains of one ring).
+  return length == el.size();
+}
+
 bool FeatureTree::wants_split(std::uint32_t c) {
   const auto el = edges_near(c);
   const CellKey& k = tree.cells()[c].key;
+  if (straight_chain(c, el)) return tree.size(k) > options_.max_cell;
   if (features_[c].verts >= 2) return true;
   if (el.size() >= 4) return true;
   if (el.size() == 3) {

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nicemesh/nicemesh.hpp>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "domain/boundary.hpp"
@@ -49,6 +52,64 @@ TEST(Refinement, ManyCloseVerticesSettle) {
         EXPECT_TRUE(c >= 0 && q.is_leaf(static_cast<std::uint32_t>(c)))
             << "vertex " << v << " block cell " << di << "," << dj;
       }
+  }
+}
+
+// The side of the leaf holding each vertex of a regular n-gon of radius r,
+// smallest and largest over the vertices.
+std::pair<double, double> vertex_leaf_sides(int n, double r, const RefineOptions& options) {
+  const detail::ValidDomain vd = detail::validate(circle(n, r));
+  const detail::Boundary boundary(vd);
+  FeatureTree tree(boundary, options);
+  tree.refine();
+  const Quadtree& q = tree.quadtree();
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (const Point& p : boundary.vertices) {
+    const double g = q.size(q.cells()[tree.leaf_containing(p)].key);
+    lo = std::min(lo, g);
+    hi = std::max(hi, g);
+  }
+  return {lo, hi};
+}
+
+// A 40-gon of radius 10 has edges of 1.56 and vertices of 171 degrees: the
+// split rules alone (two vertices within 1.5 cell sides) stop at cells of
+// 0.25, a sixth of an edge; as a straight chain (edges of 3 cells at least)
+// the cells at its vertices are 0.5.
+TEST(Refinement, StraightChainsKeepCellsAThirdOfTheEdge) {
+  RefineOptions off;
+  off.straight_chain_edge_cells = 0;
+  const auto [off_lo, off_hi] = vertex_leaf_sides(40, 10, off);
+  EXPECT_LE(off_hi, 0.25);
+  const auto [on_lo, on_hi] = vertex_leaf_sides(40, 10, RefineOptions{});
+  EXPECT_GE(on_lo, 0.5);
+  // Never coarser than the rule allows: an edge of at least 3 cell sides.
+  EXPECT_LE(3 * on_hi, 2 * 10 * std::sin(std::numbers::pi / 40));
+}
+
+// Every leaf whose neighbourhood holds two vertices is on a straight chain:
+// both within 30 degrees of straight, their edges at least 3 sides long.
+TEST(Refinement, TwoVerticesNearALeafOnlyOnAStraightChain) {
+  for (int n : {40, 100, 400}) {
+    const detail::ValidDomain vd = detail::validate(circle(n, 100));
+    const detail::Boundary boundary(vd);
+    FeatureTree tree(boundary, RefineOptions{});
+    tree.refine();
+    const Quadtree& q = tree.quadtree();
+    std::size_t with_two = 0;
+    for (std::uint32_t c = 0; c < q.cells().size(); ++c) {
+      if (!q.is_leaf(c) || tree.vertices_near(c).size() < 2) continue;
+      ++with_two;
+      const double g = q.size(q.cells()[c].key);
+      for (std::uint32_t v : tree.vertices_near(c)) {
+        EXPECT_NEAR(boundary.interior_angle_deg(v), 180.0, 30.0) << "n " << n << " cell " << c;
+        const Point& p = boundary.vertices[v];
+        const Point& w = boundary.vertices[boundary.edges[boundary.next_edge[v]].b];
+        EXPECT_GE(std::hypot(w.x - p.x, w.y - p.y), 3 * g) << "n " << n << " cell " << c;
+      }
+    }
+    // The rule is used: some leaves see two vertices.
+    EXPECT_GT(with_two, 0u) << "n " << n;
   }
 }
 
