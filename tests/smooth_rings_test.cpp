@@ -71,14 +71,14 @@ TEST(SmoothRings, PolygonWithHolesMeshes) {
   expect_nice(nicemesh::Domain::from_rings(rings), "120-gon with 5 24-gon holes");
 }
 
-// Straight chains (quadtree::RefineOptions::straight_chain_edge_cells): the
+// Chains of long edges (quadtree::RefineOptions::chain_edge_cells): the
 // cells along a finely drawn curve are up to a third of its edge length,
 // not a sixth. Each of these failed with a looser rule, cells of more than
 // a third of the edge: the 400-gon with edges of 1.6 cells (no non-obtuse
 // triangulation of its band), a 50-gon hole of radius 60 in a square (the
 // disk5000 benchmark's holes) with edges of 1.9 cells (the same), the
 // 5,000-gon above with 2.5 cells (angles of 7.9 degrees).
-TEST(SmoothRings, StraightChainsMesh) {
+TEST(SmoothRings, LongEdgeChainsMesh) {
   expect_nice(nicemesh::Domain::from_rings({ngon(400, 0, 0, 100, 0, false)}), "circle n=400 r=100");
   expect_nice(nicemesh::Domain::from_rings({{{-660, -520}, {-460, -520}, {-460, -320}, {-660, -320}},
                                             ngon(50, -560, -420, 60, 0, true)}),

@@ -30,9 +30,10 @@ namespace {
 constexpr double kAcuteWedgeCells = 0.5;
 constexpr double kAcuteTipKeepOut = 0.125;
 
-// A vertex of a straight chain (FeatureTree::straight_chain) is within this
-// many degrees of 180.
-constexpr double kStraightChainDeviationDeg = 30.0;
+// The vertices of a chain (FeatureTree::long_edge_chain) are within this
+// many degrees of straight: every interior angle from 91 to 269 degrees,
+// neither a right angle nor sharper.
+constexpr double kChainDeviationDeg = 89.0;
 
 }  // namespace
 
@@ -155,29 +156,35 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
 
 // The split rules below keep one vertex, or two adjacent edges, per cell
 // neighbourhood: vertices 1.5 cell sides apart at least, and so cells of
-// about a sixth of the edge length where a polygon draws a curve with short
-// edges, although nothing there is close to anything else but its ring
-// neighbours (the paper's local feature size at such a vertex is the edge
-// length). A neighbourhood that holds only a nearly straight chain is left
-// alone: consecutive edges of one ring, each at least
-// straight_chain_edge_cells sides long, every vertex between two of them
-// within kStraightChainDeviationDeg of straight. With edges of 3 sides at
+// about a sixth of the edge length where a ring has short edges, although
+// nothing there is close to anything but its ring neighbours (the paper's
+// local feature size at such a vertex is about the edge length). A
+// neighbourhood that holds only a chain of long edges is left alone:
+// consecutive edges of one ring, each at least chain_edge_cells sides long
+// (chain_reflex_edge_cells at a reflex end), every vertex between two of
+// them within kChainDeviationDeg of straight. With edges of 3 sides at
 // least the neighbourhood (4 sides wide) holds at most two vertices of the
-// chain. Only on rings with a slanted edge (the general band program, which
+// chain where they are within 30 degrees of straight, and up to four
+// around sharper turns. Only on rings with a slanted edge (the general band program, which
 // fans every vertex above 90 degrees); rect_band's census assumes the split
 // rules. The length is about room between the classifier's clearances at
 // the two ends (ClassifyOptions: 1 cell at convex slanted vertices, 1.5 at
-// reflex ones) for a level piece of staircase. Measured on regular n-gons,
-// edges of 1.57 to 7.5: edges of 3.1 to 3.8 cells mesh, and edges of 1.6
-// to 2.5 cells (a rule of 1.5 or 1.6) gave bands with no non-obtuse
-// triangulation (400-gon, the 50-gon holes of the disk5000 benchmark) or
-// angles of 7.9 degrees (5,000-gon). With 3 cells at reflex vertices too,
-// five near-collinear domains of the long run of 10,003 were refused for
-// angles of 18 to 19.9 degrees at staircase notches between vertices that
-// alternate between 179.99 and 180.01 degrees (1496 1713 1827 2110 2218;
-// 1713: an edge of 3.6 cells); with 4 they mesh.
-bool FeatureTree::straight_chain(std::uint32_t c, std::span<const std::uint32_t> el) const {
-  const double min_edge_cells = options_.straight_chain_edge_cells;
+// reflex ones) for a level piece of staircase.
+//
+// Measured first on nearly straight chains (vertices within 30 degrees of
+// straight), on regular n-gons, edges of 1.57 to 7.5: edges of 3.1 to 3.8
+// cells mesh, and edges of 1.6 to 2.5 cells (a rule of 1.5 or 1.6) gave
+// bands with no non-obtuse triangulation (400-gon, the 50-gon holes of the
+// disk5000 benchmark) or angles of 7.9 degrees (5,000-gon). With 3 cells at
+// reflex vertices too, five near-collinear domains of the long run of
+// 10,003 were refused for angles of 18 to 19.9 degrees at staircase notches
+// between vertices that alternate between 179.99 and 180.01 degrees (1496
+// 1713 1827 2110 2218; 1713: an edge of 3.6 cells); with 4 they mesh. Then
+// the range of angles, on the 37 CGAL-table files (median ratio, triangles
+// in all): within 30 degrees 102.9, 1,378,485; 45 and 60 102.2; 75 98.3;
+// 89 98.0, 1,308,661 (up to 39 % fewer on a file, no smallest angle lower).
+bool FeatureTree::long_edge_chain(std::uint32_t c, std::span<const std::uint32_t> el) const {
+  const double min_edge_cells = options_.chain_edge_cells;
   if (min_edge_cells <= 0 || el.size() < 2) return false;
   const auto& b = boundary_;
   const std::uint32_t ring = b.edges[el[0]].ring;
@@ -203,10 +210,10 @@ bool FeatureTree::straight_chain(std::uint32_t c, std::span<const std::uint32_t>
     const Point& p = b.vertices[b.edges[e].a];
     const Point& q = b.vertices[b.edges[e].b];
     const bool at_reflex = reflex(b.edges[e].a) || reflex(b.edges[e].b);
-    const double min_edge = (at_reflex ? options_.straight_chain_reflex_edge_cells : min_edge_cells) * g;
+    const double min_edge = (at_reflex ? options_.chain_reflex_edge_cells : min_edge_cells) * g;
     if (std::hypot(q.x - p.x, q.y - p.y) < min_edge) return false;
     if (!listed(b.next_edge[b.edges[e].b])) break;
-    if (std::fabs(b.interior_angle_deg(b.edges[e].b) - 180.0) > kStraightChainDeviationDeg) return false;
+    if (std::fabs(b.interior_angle_deg(b.edges[e].b) - 180.0) > kChainDeviationDeg) return false;
   }
   // Every listed edge on the chain (not two chains of one ring).
   return length == el.size();
@@ -215,7 +222,7 @@ bool FeatureTree::straight_chain(std::uint32_t c, std::span<const std::uint32_t>
 bool FeatureTree::wants_split(std::uint32_t c) {
   const auto el = edges_near(c);
   const CellKey& k = tree.cells()[c].key;
-  if (straight_chain(c, el)) return tree.size(k) > options_.max_cell;
+  if (long_edge_chain(c, el)) return tree.size(k) > options_.max_cell;
   if (features_[c].verts >= 2) return true;
   if (el.size() >= 4) return true;
   if (el.size() == 3) {

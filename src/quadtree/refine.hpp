@@ -28,16 +28,16 @@ struct RefineOptions {
   // input vertex (3 -> a 7 x 7 block): the vertex regions of rect_band (up to
   // 2 cells from the vertex) then never meet a change of cell size.
   int vertex_block = 3;
-  // Nearly straight chains (FeatureTree::straight_chain): a cell whose
+  // Chains of long edges (FeatureTree::long_edge_chain): a cell whose
   // neighbourhood holds only consecutive edges of one ring that has a
-  // slanted edge, every vertex between them within 30 degrees of straight and
-  // every edge at least this many cell sides long, is not split for holding two
-  // vertices or two non-adjacent edges. Along a finely drawn curve the cells
-  // are then about a third of the edge length instead of a sixth (a regular
-  // 40-gon: 3,547 -> 1,497 triangles). 0 turns the rule off. Edges with a
-  // reflex end need straight_chain_reflex_edge_cells.
-  double straight_chain_edge_cells = 3.0;
-  double straight_chain_reflex_edge_cells = 4.0;
+  // slanted edge, every vertex between them from 91 to 269 degrees and
+  // every edge at least this many cell sides long, is not split for holding
+  // two vertices or two non-adjacent edges. Along a finely drawn curve the
+  // cells are then up to a third of the edge length instead of a sixth (a
+  // regular 40-gon: 3,547 -> 1,497 triangles). 0 turns the rule off. Edges
+  // with a reflex end need chain_reflex_edge_cells.
+  double chain_edge_cells = 3.0;
+  double chain_reflex_edge_cells = 4.0;
 };
 
 enum class CentreStatus : std::int8_t { unknown, inside, outside, on_boundary };
@@ -113,7 +113,7 @@ class FeatureTree {
  private:
   bool wants_split(std::uint32_t cell);
   bool acute_wedge_too_coarse(std::uint32_t cell, std::uint32_t e, std::uint32_t f) const;
-  bool straight_chain(std::uint32_t cell, std::span<const std::uint32_t> edges) const;
+  bool long_edge_chain(std::uint32_t cell, std::span<const std::uint32_t> edges) const;
   void on_split(std::uint32_t parent, const std::array<std::uint32_t, 4>& kids);
   CentreStatus decide(const Point& p, std::uint32_t edge) const;
   // The cell grown by reach * g on every side.
@@ -133,7 +133,7 @@ class FeatureTree {
   const detail::Boundary& boundary_;
   RefineOptions options_;
   Quadtree tree;
-  std::vector<bool> slanted_ring_;  // per ring: has a slanted edge (straight_chain)
+  std::vector<bool> slanted_ring_;  // per ring: has a slanted edge (long_edge_chain)
   // Per cell index: its edge list then its vertex list, consecutive in
   // pool_ (cells far from the boundary have empty lists and cost no pool
   // entries).

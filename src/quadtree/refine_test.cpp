@@ -74,11 +74,11 @@ std::pair<double, double> vertex_leaf_sides(int n, double r, const RefineOptions
 
 // A 40-gon of radius 10 has edges of 1.56 and vertices of 171 degrees: the
 // split rules alone (two vertices within 1.5 cell sides) stop at cells of
-// 0.25, a sixth of an edge; as a straight chain (edges of 3 cells at least)
+// 0.25, a sixth of an edge; as a chain of long edges (3 cells at least)
 // the cells at its vertices are 0.5.
-TEST(Refinement, StraightChainsKeepCellsAThirdOfTheEdge) {
+TEST(Refinement, LongEdgeChainsKeepCellsAThirdOfTheEdge) {
   RefineOptions off;
-  off.straight_chain_edge_cells = 0;
+  off.chain_edge_cells = 0;
   const auto [off_lo, off_hi] = vertex_leaf_sides(40, 10, off);
   EXPECT_LE(off_hi, 0.25);
   const auto [on_lo, on_hi] = vertex_leaf_sides(40, 10, RefineOptions{});
@@ -87,10 +87,10 @@ TEST(Refinement, StraightChainsKeepCellsAThirdOfTheEdge) {
   EXPECT_LE(3 * on_hi, 2 * 10 * std::sin(std::numbers::pi / 40));
 }
 
-// Every leaf whose neighbourhood holds two vertices is on a straight chain:
-// both within 30 degrees of straight, their edges at least 3 sides long.
-TEST(Refinement, TwoVerticesNearALeafOnlyOnAStraightChain) {
-  for (int n : {40, 100, 400}) {
+// Every leaf whose neighbourhood holds two vertices is on a chain of long
+// edges: both from 91 to 269 degrees, their edges at least 3 sides long.
+TEST(Refinement, TwoVerticesNearALeafOnlyOnALongEdgeChain) {
+  for (int n : {5, 7, 40, 100, 400}) {
     const detail::ValidDomain vd = detail::validate(circle(n, 100));
     const detail::Boundary boundary(vd);
     FeatureTree tree(boundary, RefineOptions{});
@@ -102,14 +102,16 @@ TEST(Refinement, TwoVerticesNearALeafOnlyOnAStraightChain) {
       ++with_two;
       const double g = q.size(q.cells()[c].key);
       for (std::uint32_t v : tree.vertices_near(c)) {
-        EXPECT_NEAR(boundary.interior_angle_deg(v), 180.0, 30.0) << "n " << n << " cell " << c;
+        EXPECT_NEAR(boundary.interior_angle_deg(v), 180.0, 89.0) << "n " << n << " cell " << c;
         const Point& p = boundary.vertices[v];
         const Point& w = boundary.vertices[boundary.edges[boundary.next_edge[v]].b];
         EXPECT_GE(std::hypot(w.x - p.x, w.y - p.y), 3 * g) << "n " << n << " cell " << c;
       }
     }
-    // The rule is used: some leaves see two vertices.
-    EXPECT_GT(with_two, 0u) << "n " << n;
+    // The rule is used on the circles: some leaves see two vertices.
+    if (n >= 40) {
+      EXPECT_GT(with_two, 0u) << "n " << n;
+    }
   }
 }
 
