@@ -165,9 +165,9 @@ bool FeatureTree::acute_wedge_too_coarse(std::uint32_t c, std::uint32_t e, std::
 // them within kChainDeviationDeg of straight. With edges of 3 sides at
 // least the neighbourhood (4 sides wide) holds at most two vertices of the
 // chain where they are within 30 degrees of straight, and up to four
-// around sharper turns. Only on rings with a slanted edge (the general band program, which
-// fans every vertex above 90 degrees); rect_band's census assumes the split
-// rules. The length is about room between the classifier's clearances at
+// around sharper turns. Only on rings with a slanted edge (the general band
+// program, which fans every vertex above 90 degrees); rect_band's census
+// assumes the split rules. The length is about room between the classifier's clearances at
 // the two ends (ClassifyOptions: 1 cell at convex slanted vertices, 1.5 at
 // reflex ones) for a level piece of staircase.
 //
