@@ -28,17 +28,19 @@ std::vector<Point> ngon(int n, double cx, double cy, double r, double phase, boo
   return ring;
 }
 
-void expect_nice(const nicemesh::Domain& domain, const std::string& name) {
+// The mesh (empty if the engine refused), checked.
+nicemesh::Result expect_nice(const nicemesh::Domain& domain, const std::string& name) {
   nicemesh::Result result;
   try {
     result = nicemesh::mesh(domain);
   } catch (const std::exception& e) {
     ADD_FAILURE() << name << ": " << e.what();
-    return;
+    return {};
   }
   // Every input angle is above 20 degrees, so c = 20 holds everywhere.
   const std::string problems = nicemesh::testsupport::mesh_problems(domain, result, {});
   EXPECT_TRUE(problems.empty()) << name << ": " << problems;
+  return result;
 }
 
 TEST(SmoothRings, RegularPolygonsMesh) {
@@ -89,8 +91,9 @@ TEST(SmoothRings, LongEdgeChainsMesh) {
 // the split rules alone, 1,497 as chains.
 TEST(SmoothRings, CircleOfFortyEdgesTakesUnderTwoThousandTriangles) {
   const nicemesh::Domain circle = nicemesh::Domain::from_rings({ngon(40, 0, 0, 10, 0, false)});
-  expect_nice(circle, "circle n=40 r=10");
-  EXPECT_LT(nicemesh::mesh(circle).mesh.triangles.size(), 2000u);
+  const nicemesh::Result result = expect_nice(circle, "circle n=40 r=10");
+  EXPECT_GT(result.mesh.triangles.size(), 0u);
+  EXPECT_LT(result.mesh.triangles.size(), 2000u);
 }
 
 }  // namespace

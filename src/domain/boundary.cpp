@@ -37,6 +37,12 @@ Boundary::Boundary(const ValidDomain& d) : vertices(d.points) {
   }
 }
 
+bool Boundary::reflex(std::uint32_t v) const {
+  const Point& u = vertices[edges[prev_edge[v]].a];
+  const Point& w = vertices[edges[next_edge[v]].b];
+  return geometry::orient2d(u, vertices[v], w) < 0;
+}
+
 double Boundary::interior_angle_deg(std::uint32_t v) const {
   const Point& p = vertices[v];
   const Point& u = vertices[edges[prev_edge[v]].a];

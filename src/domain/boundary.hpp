@@ -46,6 +46,8 @@ struct Boundary {
       if (slanted(e)) r[edges[e].ring] = true;
     return r;
   }
+  // Is vertex v reflex (its ring turns clockwise there)? Exact.
+  bool reflex(std::uint32_t v) const;
   // Does a slanted edge end at vertex v?
   bool slanted_vertex(std::uint32_t v) const { return slanted(prev_edge[v]) || slanted(next_edge[v]); }
   bool edges_adjacent(std::uint32_t e, std::uint32_t f) const {

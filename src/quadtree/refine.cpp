@@ -200,16 +200,12 @@ bool FeatureTree::long_edge_chain(std::uint32_t c, std::span<const std::uint32_t
     first = before(first);
   }
   const double g = tree.size(tree.cells()[c].key);
-  const auto reflex = [&](std::uint32_t v) {
-    return geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
-                              b.vertices[b.edges[b.next_edge[v]].b]) < 0;
-  };
   std::size_t length = 0;
   for (std::uint32_t e = first;; e = b.next_edge[b.edges[e].b]) {
     ++length;
     const Point& p = b.vertices[b.edges[e].a];
     const Point& q = b.vertices[b.edges[e].b];
-    const bool at_reflex = reflex(b.edges[e].a) || reflex(b.edges[e].b);
+    const bool at_reflex = b.reflex(b.edges[e].a) || b.reflex(b.edges[e].b);
     const double min_edge = (at_reflex ? options_.chain_reflex_edge_cells : min_edge_cells) * g;
     if (std::hypot(q.x - p.x, q.y - p.y) < min_edge) return false;
     if (!listed(b.next_edge[b.edges[e].b])) break;
@@ -222,15 +218,15 @@ bool FeatureTree::long_edge_chain(std::uint32_t c, std::span<const std::uint32_t
 bool FeatureTree::wants_split(std::uint32_t c) {
   const auto el = edges_near(c);
   const CellKey& k = tree.cells()[c].key;
-  if (long_edge_chain(c, el)) return tree.size(k) > options_.max_cell;
-  if (features_[c].verts >= 2) return true;
-  if (el.size() >= 4) return true;
-  if (el.size() == 3) {
-    const bool triangle = boundary_.edges_adjacent(el[0], el[1]) && boundary_.edges_adjacent(el[1], el[2]) &&
-                          boundary_.edges_adjacent(el[0], el[2]);
-    if (!triangle) return true;
-  }
-  if (el.size() == 2 && !boundary_.edges_adjacent(el[0], el[1])) return true;
+  // Two vertices, or edges that are not all adjacent: split, unless they
+  // are a chain of long edges (checked only here, where the counts would
+  // split: this runs for every cell the refinement makes).
+  bool crowded = features_[c].verts >= 2 || el.size() >= 4;
+  if (el.size() == 3)
+    crowded = crowded || !(boundary_.edges_adjacent(el[0], el[1]) && boundary_.edges_adjacent(el[1], el[2]) &&
+                           boundary_.edges_adjacent(el[0], el[2]));
+  if (el.size() == 2) crowded = crowded || !boundary_.edges_adjacent(el[0], el[1]);
+  if (crowded) return !long_edge_chain(c, el) || tree.size(k) > options_.max_cell;
   if (el.size() == 2 && acute_wedge_too_coarse(c, el[0], el[1])) return true;
   if (tree.size(k) > options_.max_cell) {
     if (!el.empty()) return true;

@@ -98,10 +98,9 @@ FootSplit foot_split(const BandResult& band, const TrianglesOnCut& on_cut, const
   const auto [t, i] = it->second;
   const std::array<Point, 3>& tri = band.triangles[t];
   const Point &u = tri[i], &w = tri[(i + 1) % 3], &x = tri[(i + 2) % 3];
-  const double f = detail::foot_parameter(x, u, w);
-  if (!(f > 0 && f < 1)) return out;
-  const Point foot{u.x + f * (w.x - u.x), u.y + f * (w.y - u.y)};
-  if (foot == u || foot == w) return out;
+  const detail::SegmentFoot on_uw = detail::closest_on_segment(x, u, w);
+  const Point& foot = on_uw.q;
+  if (on_uw.t <= 0 || on_uw.t >= 1 || foot == u || foot == w) return out;
   constexpr auto kTolerance = geometry::RightAngles::within_tolerance;
   const double a1 = geometry::nice_min_angle(u, foot, x, -1, kTolerance);
   const double a2 = geometry::nice_min_angle(foot, w, x, -1, kTolerance);

@@ -370,8 +370,7 @@ void Classifier::classify_leaves() {
     reflex_.assign(b.vertices.size(), 0);
     corner_extends_.assign(b.vertices.size(), 0);
     for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
-      reflex_[v] = geometry::orient2d(b.vertices[b.edges[b.prev_edge[v]].a], b.vertices[v],
-                                      b.vertices[b.edges[b.next_edge[v]].b]) < 0;
+      reflex_[v] = b.reflex(v);
       corner_extends_[v] = reflex_[v] && b.interior_angle_deg(v) < opt_.corner_extension_below_deg;
     }
   }

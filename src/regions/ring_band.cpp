@@ -1023,10 +1023,7 @@ void RingBand::build_lower() {
   std::vector<std::int64_t> reflex_x;
   for (std::int64_t x = 0; x < 4 * m_; ++x) {
     const UpperPoint& u = up(x);
-    if (u.vertex >= 0 && u.fan < 0 &&
-        orient2d(b_.vertices[b_.edges[b_.prev_edge[u.vertex]].a], u.p,
-                 b_.vertices[b_.edges[b_.next_edge[u.vertex]].b]) < 0)
-      reflex_x.push_back(x);
+    if (u.vertex >= 0 && u.fan < 0 && b_.reflex(static_cast<std::uint32_t>(u.vertex))) reflex_x.push_back(x);
   }
   for (std::size_t k = 0; k < lower_.size(); ++k) {
     if (!has_node[k]) continue;
