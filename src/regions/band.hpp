@@ -23,6 +23,9 @@ struct BandResult {
   std::vector<RingPiece> ring_pieces;
   // Optional staircase midpoints the band used: (interior leaf, side).
   std::vector<std::pair<std::uint32_t, int>> used_midpoints;
+  // The band came from the lean tier of the ring band's program
+  // (RingBandOptions::lean_fans_within_deg); false for every other band.
+  bool lean_fans = false;
 };
 
 }  // namespace nicemesh::regions

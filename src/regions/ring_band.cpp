@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -16,6 +18,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
 #include "geometry/triangle_quality.hpp"
+#include "util/huge_pages.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -217,16 +220,18 @@ struct LowerNode {
 };
 
 // A step along the lower chain to node `to`, with the triangles it fixes
-// besides the one on the upper point (ears, split ears, tents).
+// besides the one on the upper point (ears, split ears, tents): 28 bytes,
+// the triangles kept apart (RingBand::fixed_), since the sweep reads the
+// moves of every node it passes and most moves fix none.
 struct LowerMove {
   std::uint32_t to;
-  float extra = kStartScore;  // smallest score of the fixed triangles
-  std::array<std::array<Point, 3>, 3> fixed{};
-  int fixed_count = 0;
-  std::int32_t notch = -1;      // the staircase corner cut off (still on the band boundary)
-  std::int32_t notch_end = -1;  // a pocket: staircase vertices notch..notch_end stay on the boundary
-  std::int32_t fill = -1;       // a pocket: index of its fill triangles in RingBand::fills_
-  std::int16_t incoming = -1;   // its index in RingBand::incoming_[to]
+  float extra = kStartScore;      // smallest score of the fixed triangles
+  std::uint32_t fixed_begin = 0;  // the fixed triangles: RingBand::fixed_[fixed_begin ...]
+  std::int32_t notch = -1;        // the staircase corner cut off (still on the band boundary)
+  std::int32_t notch_end = -1;    // a pocket: staircase vertices notch..notch_end stay on the boundary
+  std::int32_t fill = -1;         // a pocket: index of its fill triangles in RingBand::fills_
+  std::int16_t incoming = -1;     // its index among the moves into `to` (RingBand::incoming)
+  std::uint8_t fixed_count = 0;
 };
 
 LowerMove side_move(std::uint32_t to) { return LowerMove{to}; }
@@ -248,7 +253,7 @@ struct EdgeCandidate {
 
 // How the program reached a state (k, x): by an upper step from upper point
 // x - dx of node k (move < 0; an upper step spans at most 400 points), or
-// by the lower move RingBand::incoming_[k][move] at the same upper point x
+// by the lower move RingBand::incoming(k)[move] at the same upper point x
 // (lower moves keep x). 4 bytes: the table has a state per node and upper
 // point of its window (37 million on the outer ring of the disk5000
 // benchmark), and it is left uninitialised (see solve); each byte of it is
@@ -257,6 +262,12 @@ struct Back {
   std::int16_t move;
   std::uint16_t dx;
 };
+// The band's per-node and per-point arrays: on the disk5000 benchmark's
+// outer ring a few of them hold tens of megabytes (494,641 lower nodes,
+// 15 slots per staircase vertex), whose 4 KiB page faults took about a
+// tenth of the band's time; from 2 MiB on they get huge pages.
+template <class T>
+using BigArray = std::vector<T, util::HugePageAllocator<T>>;
 constexpr std::int64_t kMaxUpperStep = 400;  // points an upper step may span (solve)
 // Upper points per block of the y loop's skips (solve, build_upper_blocks).
 constexpr std::int64_t kUpperBlock = 16;
@@ -291,7 +302,19 @@ class RingBand {
   // ring edge has.
   template <class Accept>
   Foot nearest_accepted(const Point& p, std::vector<std::uint32_t>* nearby_edges, Accept accept) const;
+  // The wanted points of the ring edges and what finds them (the staircase
+  // grid, turns and square steps): the same for both tiers of run.
+  void prepare_upper();
+  // The upper points of the tier (lean_) from what prepare_upper found.
   void build_upper();
+  // Does the lean tier leave out ring points (a vertex that gets a fan
+  // lies within opt_.lean_fans_within_deg of straight)?
+  bool has_lean_fans() const;
+  bool gets_fan(double theta) const {
+    const bool cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
+    return (theta > opt_.fan_above && !cuttable) || (cuttable && theta > opt_.fan_acute_above);
+  }
+  bool lean_at(double theta) const { return lean_ && std::fabs(theta - 180.0) < opt_.lean_fans_within_deg; }
   std::vector<std::vector<EdgeCandidate>> edge_candidates();
   void add_ring_points(std::size_t k, double theta);
   void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c, std::vector<EdgeCandidate>& partners);
@@ -302,7 +325,22 @@ class RingBand {
     return std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(),
                               b_.edges[ring_edges_[k]].segment);
   }
+  // The lower chain: its nodes and moves (both tiers).
   void build_lower();
+  // Each node's window of upper points and the table's layout (per tier).
+  void build_windows();
+  // The best band over the start states (see run), with the first bar and
+  // again with none if the bar finds none; for the lean tier only the
+  // nearest start, with the first bar only.
+  struct Search {
+    float best = kUnreached;
+    std::int64_t best_x = -1;   // its start, -1: none
+    bool back_of_best = false;  // the back pointers of the last solve are best_x's
+    std::int64_t nearest_start = 0;
+  };
+  Search search(bool lean_tier);
+  // The band of a search that found one.
+  BandResult band_of(const Search& s);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
   // Square steps (see add_square_step): found on the cyclic staircase
@@ -412,7 +450,11 @@ class RingBand {
   std::vector<std::int32_t> order_of_edge_;
   double S_ = 0;
 
-  std::vector<UpperPoint> upper_;
+  // The tier of run: the lean fans (see RingBandOptions::lean_fans_within_deg).
+  bool lean_ = false;
+  // prepare_upper's wanted points and isosceles partners, per ring edge.
+  std::vector<std::vector<EdgeCandidate>> candidates_, partners_;
+  BigArray<UpperPoint> upper_;
   std::int64_t m_ = 0;
   // Per block of kUpperBlock upper points (by index, the last one shorter):
   // their bounding box. solve's upper steps pass over a block that
@@ -420,19 +462,39 @@ class RingBand {
   // one ulp of the band's largest coordinate.
   std::vector<PointBox> upper_boxes_;
   double coord_ulp_ = 0;
-  std::vector<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
+  BigArray<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
 
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
-  std::vector<LowerNode> lower_;
-  std::vector<std::vector<LowerMove>> lower_moves_;
+  BigArray<LowerNode> lower_;
+  BigArray<std::vector<LowerMove>> lower_moves_;
   // Per node: the lower moves into it, as (node, index in lower_moves_).
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint16_t>>> incoming_;
+  // Node k's are incoming_[incoming_begin_[k] .. incoming_begin_[k + 1]).
+  std::vector<std::pair<std::uint32_t, std::uint16_t>> incoming_;
+  BigArray<std::uint32_t> incoming_begin_;
+  // The moves into node k, as (node, index in lower_moves_).
+  std::span<const std::pair<std::uint32_t, std::uint16_t>> incoming(std::size_t k) const {
+    return {incoming_.data() + incoming_begin_[k], incoming_begin_[k + 1] - incoming_begin_[k]};
+  }
+  // The triangles that lower moves fix (LowerMove::fixed_begin).
+  std::vector<std::array<Point, 3>> fixed_;
+  // A move to `to` that fixes `triangles` (their smallest score `score`)
+  // and cuts off staircase corner `notch`.
+  LowerMove fixing_move(std::uint32_t to, float score, std::initializer_list<std::array<Point, 3>> triangles,
+                        std::int32_t notch) {
+    LowerMove mv{to, score};
+    mv.fixed_begin = static_cast<std::uint32_t>(fixed_.size());
+    mv.fixed_count = static_cast<std::uint8_t>(triangles.size());
+    mv.notch = notch;
+    fixed_.insert(fixed_.end(), triangles);
+    return mv;
+  }
   std::vector<std::vector<std::array<Point, 3>>> fills_;
   std::vector<SquareStep> square_steps_;
   std::vector<std::size_t> next_turn_;  // see find_turns
   std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
-  std::vector<std::int64_t> lo_, hi_;
-  std::vector<std::vector<std::uint32_t>> reflex_near_;
+  BigArray<std::int64_t> lo_, hi_;
+  BigArray<std::vector<std::uint32_t>> reflex_near_;
+  std::vector<std::uint8_t> has_node_;  // per node: it exists (its slot is used; build_lower)
   // The program's table: one row of states (the node's window of upper
   // points) per lower node. A sweep writes only into the rows of the node it
   // is at and of the nodes up to max_jump_ ahead (lower moves go forward,
@@ -446,14 +508,14 @@ class RingBand {
   // and as much of back pointers. Where the ring would not be smaller
   // (rows_ 0), every node has its own row.
   std::size_t rows_ = 0, max_row_ = 0, max_jump_ = 0, table_size_ = 0;
-  std::vector<std::int64_t> row_start_;  // per node: the slot of its first state
+  BigArray<std::int64_t> row_start_;  // per node: the slot of its first state
   std::vector<float> value_;             // per slot (solve)
   std::vector<Back> back_row_;           // per slot, where a keep_back solve wrote a value
   std::vector<std::uint16_t> mask_;      // per slot (starts_beating)
   // The back pointers of the states a keep_back solve reached: per node,
   // its range of backs_, in order of x.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> back_range_;
-  std::vector<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
+  BigArray<std::pair<std::uint32_t, std::uint32_t>> back_range_;
+  BigArray<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
   // The last node that the last solve reached (wrote a value into): with
   // no bar, the last node with a state worth >= 0.
   std::size_t last_reached_ = 0;
@@ -674,7 +736,8 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
     while (phi < 0) phi += 360.0;
     while (phi >= 360.0) phi -= 360.0;
     for (double off : {-12.0, 0.0, 12.0})
-      if (phi + off > 5.0 && phi + off < theta - 5.0) phis.push_back(phi + off);
+      if ((off == 0.0 || !lean_at(theta)) && phi + off > 5.0 && phi + off < theta - 5.0)
+        phis.push_back(phi + off);
   }
   if (!std::isfinite(to_stair)) to_stair = gv;
   radii.push_back(0.5 * to_stair);
@@ -848,7 +911,7 @@ void RingBand::add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c,
   }
 }
 
-void RingBand::build_upper() {
+void RingBand::prepare_upper() {
   // A hash grid over the staircase, for the searches around vertices.
   grid_ = 0;
   for (const StairVertex& sv : stairs_.vertices) grid_ = std::max(grid_, sv.g);
@@ -857,8 +920,20 @@ void RingBand::build_upper() {
     stair_grid_[grid_key(stairs_.vertices[i].p.x, stairs_.vertices[i].p.y)].push_back(i);
   find_turns();
   find_square_steps();
-  std::vector<std::vector<EdgeCandidate>> cand = edge_candidates();
-  std::vector<std::vector<EdgeCandidate>> partners = isosceles_partners(cand);
+  candidates_ = edge_candidates();
+  partners_ = isosceles_partners(candidates_);
+}
+
+bool RingBand::has_lean_fans() const {
+  if (opt_.lean_fans_within_deg <= 0) return false;
+  for (const std::uint32_t e : ring_edges_) {
+    const double theta = b_.interior_angle_deg(b_.edges[e].a);
+    if (gets_fan(theta) && std::fabs(theta - 180.0) < opt_.lean_fans_within_deg) return true;
+  }
+  return false;
+}
+
+void RingBand::build_upper() {
   upper_.clear();
   for (std::size_t k = 0; k < ring_edges_.size(); ++k) {
     const std::uint32_t e = ring_edges_[k];
@@ -874,11 +949,11 @@ void RingBand::build_upper() {
     // non-obtuseness decided with G2's tolerance like every other triangle.
     vp.cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     upper_.push_back(vp);
-    if ((theta > opt_.fan_above && !vp.cuttable) || (vp.cuttable && theta > opt_.fan_acute_above)) {
+    if (gets_fan(theta)) {
       add_ring_points(k, theta);
       upper_.push_back(vp);  // the second visit of v
     }
-    add_edge_points(k, cand[k], partners[k]);
+    add_edge_points(k, candidates_[k], partners_[k]);
   }
   m_ = static_cast<std::int64_t>(upper_.size());
   // next_mandatory_[i] = smallest j > i (extended, < i + m + 1) with a mandatory point.
@@ -939,6 +1014,7 @@ void RingBand::build_lower() {
   for (std::size_t i = 0; i <= n; ++i)
     lower_[kSlots * i] = LowerNode{stair_[i].p, P[i], stair_[i].g, static_cast<std::int32_t>(i)};
   lower_moves_.assign(kSlots * n + 1, {});
+  fixed_.clear();
   std::vector<std::uint8_t> has_node(kSlots * n + 1, 0);
   for (std::size_t i = 0; i <= n; ++i) has_node[kSlots * i] = 1;
   auto node = [](std::size_t i) { return static_cast<std::uint32_t>(kSlots * i); };
@@ -988,21 +1064,21 @@ void RingBand::build_lower() {
           lower_[t1] = LowerNode{p1, P[i] + (P[j] - P[i]) * (1 - 0.25 * f), stair_[i].g, -1};
           lower_[t2] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25 * f, stair_[i].g, -1};
           has_node[t1] = has_node[t2] = 1;
-          mv.push_back({t1, sc, {{{a, p1, c}, {c, p1, p2}, {c, p2, d}}}, 3, static_cast<std::int32_t>(j)});
+          mv.push_back(fixing_move(t1, sc, {{a, p1, c}, {c, p1, p2}, {c, p2, d}}, static_cast<std::int32_t>(j)));
           lower_moves_[t1].push_back(side_move(t2));
           lower_moves_[t2].push_back(side_move(node(l)));
         }
         if (turn >= 0) continue;  // not a notch facing the band
         const float s = triangle_score(a, d, c);
         if (s < 0) continue;
-        mv.push_back({node(l), s, {{{a, d, c}}}, 1, static_cast<std::int32_t>(j)});
+        mv.push_back(fixing_move(node(l), s, {{a, d, c}}, static_cast<std::int32_t>(j)));
         if (j == i + 1 && l == i + 2) {
           const Point mpt = midpoint(a, d);
           const float s1 = std::min(triangle_score(a, mpt, c), triangle_score(mpt, d, c));
           if (s1 < 0 || !(mpt.x == (a.x + d.x) / 2)) continue;
           lower_[k + 1] = LowerNode{mpt, (P[i] + P[l]) / 2, stair_[i].g, -1};
           has_node[k + 1] = 1;
-          mv.push_back({k + 1, s1, {{{a, mpt, c}, {mpt, d, c}}}, 2, static_cast<std::int32_t>(j)});
+          mv.push_back(fixing_move(k + 1, s1, {{a, mpt, c}, {mpt, d, c}}, static_cast<std::int32_t>(j)));
           lower_moves_[k + 1].push_back(side_move(node(l)));
         }
       }
@@ -1014,11 +1090,34 @@ void RingBand::build_lower() {
     const std::size_t ri = (st.i + n - start) % n, rl = ri + (st.l - st.i);
     if (rl <= n) add_square_step(ri, rl, st, P, has_node);
   }
+  // The moves into each node, in the order of (node, index) as before
+  // (a counting sort by target).
+  incoming_begin_.assign(lower_.size() + 1, 0);
+  for (std::size_t k = 0; k < lower_.size(); ++k)
+    for (const LowerMove& mv : lower_moves_[k]) ++incoming_begin_[mv.to + 1];
+  for (std::size_t k = 0; k < lower_.size(); ++k) incoming_begin_[k + 1] += incoming_begin_[k];
+  incoming_.assign(incoming_begin_.back(), {});
+  std::vector<std::uint32_t> filled(lower_.size(), 0);
+  for (std::size_t k = 0; k < lower_.size(); ++k)
+    for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
+      LowerMove& mv = lower_moves_[k][mi];
+      const std::uint32_t i = filled[mv.to]++;
+      if (i >= static_cast<std::uint32_t>(std::numeric_limits<std::int16_t>::max()) ||
+          mi > std::numeric_limits<std::uint16_t>::max())
+        throw MeshingError("internal: too many lower moves at a staircase point of the band", lower_[k].p);
+      mv.incoming = static_cast<std::int16_t>(i);
+      incoming_[incoming_begin_[mv.to] + i] = {static_cast<std::uint32_t>(k), static_cast<std::uint16_t>(mi)};
+    }
+  has_node_ = std::move(has_node);
+}
+
+void RingBand::build_windows() {
+  const std::vector<std::uint8_t>& has_node = has_node_;
   // Windows of upper points per node, and the reflex ring vertices nearby.
   lo_.assign(lower_.size(), 0);
   hi_.assign(lower_.size(), -1);
   reflex_near_.assign(lower_.size(), {});
-  std::vector<double> ext(static_cast<std::size_t>(4 * m_));
+  BigArray<double> ext(static_cast<std::size_t>(4 * m_));
   for (std::int64_t x = 0; x < 4 * m_; ++x) ext[static_cast<std::size_t>(x)] = up_pos(x);
   std::vector<std::int64_t> reflex_x;
   for (std::int64_t x = 0; x < 4 * m_; ++x) {
@@ -1039,17 +1138,6 @@ void RingBand::build_lower() {
         reflex_near_[k].push_back(v);
     }
   }
-  incoming_.assign(lower_.size(), {});
-  for (std::size_t k = 0; k < lower_.size(); ++k)
-    for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
-      LowerMove& mv = lower_moves_[k][mi];
-      auto& in = incoming_[mv.to];
-      if (in.size() >= static_cast<std::size_t>(std::numeric_limits<std::int16_t>::max()) ||
-          mi > std::numeric_limits<std::uint16_t>::max())
-        throw MeshingError("internal: too many lower moves at a staircase point of the band", lower_[k].p);
-      mv.incoming = static_cast<std::int16_t>(in.size());
-      in.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint16_t>(mi)});
-    }
   lay_out_rows();
 }
 
@@ -1427,7 +1515,7 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
     out->push_back({a, U, c});
-    out->insert(out->end(), mv.fixed.begin(), mv.fixed.begin() + mv.fixed_count);
+    out->insert(out->end(), fixed_.begin() + mv.fixed_begin, fixed_.begin() + mv.fixed_begin + mv.fixed_count);
     if (mv.fill >= 0) {
       const auto& f = fills_[static_cast<std::size_t>(mv.fill)];
       out->insert(out->end(), f.begin(), f.end());
@@ -1473,8 +1561,8 @@ struct ValueLabels {
   // Results, kept as the rows retire: the end state's value and (if kept)
   // the reached states' back pointers.
   float end_value = kUnreached;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
-  std::vector<std::pair<std::uint32_t, Back>>* backs = nullptr;
+  BigArray<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
+  BigArray<std::pair<std::uint32_t, Back>>* backs = nullptr;
   using Source = float;
   Source source(std::size_t s) const { return value[s]; }
   static bool live(Source v, float bar) { return v > bar; }
@@ -1717,10 +1805,10 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
     const Back bk = back_of(k, x);
     // The predecessor: the same node at a lower upper point, or an earlier
     // node at the same one, in its window (so the walk ends).
-    if (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= incoming_[k].size())
+    if (bk.move >= 0 && static_cast<std::size_t>(bk.move) >= incoming(k).size())
       throw MeshingError("internal: broken back pointers in ring band", lower_[k].p);
     const auto from = bk.move < 0 ? std::pair<std::uint32_t, std::uint16_t>{}
-                                  : incoming_[k][static_cast<std::size_t>(bk.move)];
+                                  : incoming(k)[static_cast<std::size_t>(bk.move)];
     const std::size_t pk = bk.move < 0 ? k : from.first;
     const std::int64_t px = bk.move < 0 ? x - bk.dx : x;
     if (pk > k || (pk == k && px >= x) || px < lo_[pk] || px > hi_[pk])
@@ -1941,19 +2029,7 @@ void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Po
     }
 }
 
-BandResult RingBand::run() {
-  walk_ring();
-  build_upper();
-  build_lower();
-  {
-    double ulp = 0, g_min = std::numeric_limits<double>::infinity();
-    for (std::uint32_t e : ring_edges_)
-      ulp = std::max(ulp, geometry::largest_ulp(b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]));
-    for (const LowerNode& n : lower_) g_min = std::min(g_min, n.g);
-    const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
-    rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
-  }
-  build_upper_blocks();
+RingBand::Search RingBand::search(bool lean_tier) {
   // Start states: the upper points nearest the start vertex's ring position.
   std::vector<std::int64_t> starts;
   for (std::int64_t x = lo_[0]; x <= hi_[0]; ++x)
@@ -1961,16 +2037,16 @@ BandResult RingBand::run() {
   std::sort(starts.begin(), starts.end(), [&](std::int64_t a, std::int64_t b) {
     return std::fabs(up_pos(a) - lower_[0].pos) < std::fabs(up_pos(b) - lower_[0].pos);
   });
-  if (starts.size() > static_cast<std::size_t>(opt_.starts))
-    starts.resize(static_cast<std::size_t>(opt_.starts));
+  if (starts.size() > static_cast<std::size_t>(lean_tier ? 1 : opt_.starts))
+    starts.resize(static_cast<std::size_t>(lean_tier ? 1 : opt_.starts));
+  Search out;
+  out.nearest_start = starts.empty() ? lo_[0] : starts[0];
   float best = kUnreached;
-  std::int64_t best_x = -1;
   // Each start after the first needs to beat the best so far only. The
   // first keeps its back pointers: it is usually the best, and then its
   // path is the one the solve below would find (a state worth at least
   // `best` gets the same value and back pointer with or without the bar,
   // see solve), so that second full solve is skipped.
-  bool back_of_best = false;
   // The same holds for a first bar: the starts look only for bands with
   // every score above opt_.first_bar_deg, and again with no bar if none
   // has one. Either way the band is the best one, as without the bar.
@@ -1984,8 +2060,8 @@ BandResult RingBand::run() {
     const float s0 = solve(starts.front(), true, best);
     if (s0 > best) {
       best = s0;
-      best_x = starts.front();
-      back_of_best = true;
+      out.best_x = starts.front();
+      out.back_of_best = true;
     }
     const std::vector<std::int64_t> others(starts.begin() + 1, starts.end());
     const std::vector<bool> can = !opt_.screen_starts ? std::vector<bool>(others.size(), true)
@@ -1996,17 +2072,65 @@ BandResult RingBand::run() {
       const float s = solve(others[j], false, best);
       if (s > best) {
         best = s;
-        best_x = others[j];
-        back_of_best = false;
+        out.best_x = others[j];
+        out.back_of_best = false;
       }
     }
-    if (best_x >= 0 || bar == kUnreached) break;
+    if (out.best_x >= 0 || bar == kUnreached || lean_tier) break;
   }
-  if (best_x < 0) best = kUnreached;
-  if (best < 0) {
+  out.best = out.best_x < 0 ? kUnreached : best;
+  return out;
+}
+
+BandResult RingBand::band_of(const Search& s) {
+  // Again for the back pointers if the last solve was not the best's,
+  // expanding only the states that can lie on a path worth `best` (the
+  // values of those are unchanged).
+  if (!s.back_of_best) solve(s.best_x, true, std::nextafter(s.best, kUnreached));
+  BandResult r = reconstruct(s.best_x);
+  r.lean_fans = lean_;
+  return r;
+}
+
+// Two tiers. Most of the band's time goes to the ring points of the fans
+// (on issue 3's disk, 60 at each of the outer ring's 4,000 vertices of
+// 179.9 degrees), and most bands need only some of them. So the program
+// first runs on a lean set (RingBandOptions::lean_fans_within_deg), from
+// the nearest start only, and keeps its band if every score is above the
+// first bar; a ring where it finds none gets the full program, exactly as
+// with no lean tier, so every ring that meshed without the tier meshes
+// with it and a refusal is the full program's. (With every start the lean
+// tier cost more where it fails: the 140-run's meshing took 18.2 s
+// against 17.5 with the nearest start only, 19.4 without the tier.) (The lean set is not a subset in the program's terms:
+// upper steps from edge points span at most 64 upper points, so a lean
+// band can score higher than the full one; on the disk 27.6 against 26.75
+// degrees.) Measured before it was wired in (the lean set alone, session
+// 20): on the long run of 10,003 domains two rings had no band above 20
+// degrees on it (spiral 1248, near-collinear 1989), the rest as before.
+BandResult RingBand::run() {
+  walk_ring();
+  prepare_upper();
+  build_lower();
+  {
+    double ulp = 0, g_min = std::numeric_limits<double>::infinity();
+    for (std::uint32_t e : ring_edges_)
+      ulp = std::max(ulp, geometry::largest_ulp(b_.vertices[b_.edges[e].a], b_.vertices[b_.edges[e].b]));
+    for (const LowerNode& n : lower_) g_min = std::min(g_min, n.g);
+    const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
+    rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
+  }
+  for (const bool lean : {true, false}) {
+    if (lean && !(opt_.first_bar_deg > 0 && has_lean_fans())) continue;
+    lean_ = lean;
+    build_upper();
+    build_windows();
+    build_upper_blocks();
+    const Search s = search(lean);
+    if (s.best_x >= 0) return band_of(s);
+    if (lean) continue;
     // Name the place where the program got stuck: the last node the
     // nearest start reached, and the staircase vertex after it.
-    solve(starts.empty() ? lo_[0] : starts[0], false);
+    solve(s.nearest_start, false);
     const std::size_t far = last_reached_;
     const Point p = lower_[std::min((far / kSlots + 1) * kSlots, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
@@ -2014,10 +2138,7 @@ BandResult RingBand::run() {
                            format_point(p) + ")",
                        lower_[far].p);
   }
-  // Otherwise again for the back pointers, expanding only the states that
-  // can lie on a path worth `best` (the values of those are unchanged).
-  if (!back_of_best) solve(best_x, true, std::nextafter(best, kUnreached));
-  return reconstruct(best_x);
+  throw MeshingError("internal: the ring band's program ran no tier", lower_.front().p);
 }
 
 }  // namespace

@@ -316,5 +316,48 @@ TEST(RingBandRows, RingOfRowsKeepsTheBands) {
     }
   }
 }
+
+RingBandOptions without_lean_tier() {
+  RingBandOptions options;
+  options.lean_fans_within_deg = 0;
+  return options;
+}
+
+// A fine circle (a 400-gon of radius 100: vertices of 179.1 degrees, edges
+// of 1.6) takes the lean tier (ring_band.cpp, run): the outer ring's band
+// comes from the lean ring points, every angle of it above the first bar
+// of 25 degrees, and the whole mesh passes. With the tier off the band is
+// the full program's.
+TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
+  std::vector<Point> ring;
+  for (int i = 0; i < 400; ++i)
+    ring.push_back({100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
+  const Domain d = Domain::from_rings({ring});
+  const std::vector<BandResult> lean = bands_and_wedges(d, RingBandOptions{});
+  ASSERT_EQ(lean.size(), 1u);
+  EXPECT_TRUE(lean[0].lean_fans);
+  EXPECT_GT(smallest_band_angle(d, RingBandOptions{}), 25.0);
+  const std::vector<BandResult> full = bands_and_wedges(d, without_lean_tier());
+  EXPECT_FALSE(full[0].lean_fans);
+  EXPECT_FALSE(full[0].triangles.empty());
+  expect_nice_mesh(d);
+}
+
+// Spiral 1248 of the long run (no transform): on the lean ring points its
+// outer ring has no band above 25 degrees (the lean set alone gave 19.8),
+// so the full program runs there and gives the band it gives without the
+// tier; its other ring takes the lean tier.
+TEST(RingBandLeanFans, SpiralWithoutALeanBandGetsTheFullProgram) {
+  const Domain d = generated(testgen::general::Family::spiral, 1248, testgen::Transform::none);
+  const std::vector<BandResult> tiered = bands_and_wedges(d, RingBandOptions{});
+  const std::vector<BandResult> full = bands_and_wedges(d, without_lean_tier());
+  ASSERT_EQ(tiered.size(), 2u);
+  ASSERT_EQ(full.size(), 2u);
+  EXPECT_FALSE(tiered[0].lean_fans);
+  EXPECT_FALSE(tiered[0].triangles.empty());
+  EXPECT_EQ(tiered[0].triangles, full[0].triangles);
+  EXPECT_TRUE(tiered[1].lean_fans);
+  expect_nice_mesh(d);
+}
 }  // namespace
 }  // namespace nicemesh::regions

@@ -1,6 +1,6 @@
 // An allocator for the few very large arrays of the pipeline (the feature
 // tree's per-cell facts; the band program's state tables until they became
-// a ring of rows): on Linux it asks for transparent huge pages, so that
+// a ring of rows; the band's per-node arrays): on Linux it asks for transparent huge pages, so that
 // filling a fresh array of hundreds of megabytes faults in 2 MiB pages
 // instead of 4 KiB ones (on the disk5000 benchmark the page faults of the
 // band tables cost more than the program's arithmetic on some rings).
@@ -25,8 +25,9 @@ struct HugePageAllocator {
   HugePageAllocator(const HugePageAllocator<U>&) noexcept {}  // NOLINT: rebinding is implicit
 
   static constexpr std::size_t kHuge = std::size_t{2} << 20;  // 2 MiB
-  // Arrays from this size on are aligned to huge pages and advised to use them.
-  static constexpr std::size_t kFrom = 4 * kHuge;
+  // Arrays from this size on are aligned to huge pages and advised to use
+  // them (rounded up to whole huge pages: at most one huge page unused).
+  static constexpr std::size_t kFrom = kHuge;
 
   T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
