@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -340,7 +341,9 @@ class RingBand {
   };
   Search search(bool lean_tier);
   // The band of a search that found one.
-  BandResult band_of(const Search& s);
+  // None if its ring points cannot be certified (certify_ring_points;
+  // `uncertified` gets the place).
+  std::optional<BandResult> band_of(const Search& s, Point& uncertified);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
   // Square steps (see add_square_step): found on the cyclic staircase
@@ -433,11 +436,12 @@ class RingBand {
   void lay_out_rows();
   // The back pointer that the last keep_back solve gave state (k, x).
   Back back_of(std::size_t k, std::int64_t x) const;
-  BandResult reconstruct(std::int64_t x0);
+  std::optional<BandResult> reconstruct(std::int64_t x0, Point& uncertified);
   void build_upper_blocks();
   void verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const;
-  void certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
-                           const std::vector<std::int64_t>& used_x) const;
+  // False (`at` the place) if a triangle stays obtuse.
+  bool certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
+                           const std::vector<std::int64_t>& used_x, Point& at) const;
 
   const quadtree::FeatureTree& tree_;
   const detail::Boundary& b_;
@@ -1793,7 +1797,7 @@ std::vector<bool> RingBand::starts_beating(const std::vector<std::int64_t>& star
   return can;
 }
 
-BandResult RingBand::reconstruct(std::int64_t x0) {
+std::optional<BandResult> RingBand::reconstruct(std::int64_t x0, Point& uncertified) {
   BandResult r;
   std::vector<std::int64_t> used_x;       // upper points on the band boundary, reversed
   std::vector<std::uint32_t> used_nodes;  // lower nodes, reversed
@@ -1865,7 +1869,7 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
       r.used_midpoints.push_back({static_cast<std::uint32_t>(sv.owner), sv.owner_side});
     prev_stair = s;
   }
-  if (rounding_ > 0) certify_ring_points(r, boundary, used_x);
+  if (rounding_ > 0 && !certify_ring_points(r, boundary, used_x, uncertified)) return std::nullopt;
   verify(r, boundary);
   return r;
 }
@@ -1886,8 +1890,8 @@ BandResult RingBand::reconstruct(std::int64_t x0) {
 // without the isosceles partners); 3 ulp mend it. Nearest first; a few
 // passes, since a move changes the neighbours' angles by a few ulps too. If
 // a triangle stays obtuse the band is refused.
-void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
-                                   const std::vector<std::int64_t>& used_x) const {
+bool RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, Point>>& boundary,
+                                   const std::vector<std::int64_t>& used_x, Point& at) const {
   // Movable point -> its ring edge, or kFree for a fan's ring point (inside
   // the domain, so any double nearby will do).
   constexpr std::uint32_t kFree = std::numeric_limits<std::uint32_t>::max();
@@ -1970,13 +1974,10 @@ void RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
     obtuse.swap(still);
   }
   if (!obtuse.empty()) {
-    const Point& at = r.triangles[obtuse.front()][0];
-    throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
-                           " near " + format_point(at) +
-                           " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
-                           "against the cells there)",
-                       at);
+    at = r.triangles[obtuse.front()][0];
+    return false;
   }
+  return true;
 }
 
 void RingBand::verify(const BandResult& r, const std::vector<std::pair<Point, Point>>& boundary) const {
@@ -2082,13 +2083,13 @@ RingBand::Search RingBand::search(bool lean_tier) {
   return out;
 }
 
-BandResult RingBand::band_of(const Search& s) {
+std::optional<BandResult> RingBand::band_of(const Search& s, Point& uncertified) {
   // Again for the back pointers if the last solve was not the best's,
   // expanding only the states that can lie on a path worth `best` (the
   // values of those are unchanged).
   if (!s.back_of_best) solve(s.best_x, true, std::nextafter(s.best, kUnreached));
-  BandResult r = reconstruct(s.best_x);
-  r.lean_fans = lean_;
+  std::optional<BandResult> r = reconstruct(s.best_x, uncertified);
+  if (r) r->lean_fans = lean_;
   return r;
 }
 
@@ -2097,7 +2098,9 @@ BandResult RingBand::band_of(const Search& s) {
 // 179.9 degrees), and most bands need only some of them. So the program
 // first runs on a lean set (RingBandOptions::lean_fans_within_deg), from
 // the nearest start only, and keeps its band if every score is above the
-// first bar; a ring where it finds none gets the full program, exactly as
+// first bar and its ring points can be certified (certify_ring_points,
+// where coordinates are large against the cells); a ring where it finds
+// no such band gets the full program, exactly as
 // with no lean tier, so every ring that meshed without the tier meshes
 // with it and a refusal is the full program's. (With every start the lean
 // tier cost more where it fails: the 140-run's meshing took 18.2 s
@@ -2126,7 +2129,16 @@ BandResult RingBand::run() {
     build_windows();
     build_upper_blocks();
     const Search s = search(lean);
-    if (s.best_x >= 0) return band_of(s);
+    if (s.best_x >= 0) {
+      Point uncertified;
+      if (std::optional<BandResult> r = band_of(s, uncertified)) return std::move(*r);
+      if (lean) continue;  // the full program decides
+      throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
+                             " near " + format_point(uncertified) +
+                             " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
+                             "against the cells there)",
+                         uncertified);
+    }
     if (lean) continue;
     // Name the place where the program got stuck: the last node the
     // nearest start reached, and the staircase vertex after it.
