@@ -513,9 +513,9 @@ class RingBand {
   // (rows_ 0), every node has its own row.
   std::size_t rows_ = 0, max_row_ = 0, max_jump_ = 0, table_size_ = 0;
   BigArray<std::int64_t> row_start_;  // per node: the slot of its first state
-  std::vector<float> value_;             // per slot (solve)
-  std::vector<Back> back_row_;           // per slot, where a keep_back solve wrote a value
-  std::vector<std::uint16_t> mask_;      // per slot (starts_beating)
+  std::vector<float> value_;          // per slot (solve)
+  std::vector<Back> back_row_;        // per slot, where a keep_back solve wrote a value
+  std::vector<std::uint16_t> mask_;   // per slot (starts_beating)
   // The back pointers of the states a keep_back solve reached: per node,
   // its range of backs_, in order of x.
   BigArray<std::pair<std::uint32_t, std::uint32_t>> back_range_;
@@ -1068,7 +1068,8 @@ void RingBand::build_lower() {
           lower_[t1] = LowerNode{p1, P[i] + (P[j] - P[i]) * (1 - 0.25 * f), stair_[i].g, -1};
           lower_[t2] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25 * f, stair_[i].g, -1};
           has_node[t1] = has_node[t2] = 1;
-          mv.push_back(fixing_move(t1, sc, {{a, p1, c}, {c, p1, p2}, {c, p2, d}}, static_cast<std::int32_t>(j)));
+          mv.push_back(
+              fixing_move(t1, sc, {{a, p1, c}, {c, p1, p2}, {c, p2, d}}, static_cast<std::int32_t>(j)));
           lower_moves_[t1].push_back(side_move(t2));
           lower_moves_[t2].push_back(side_move(node(l)));
         }
@@ -1519,7 +1520,8 @@ float RingBand::lower_step(std::uint32_t node, const LowerMove& mv, std::int64_t
   if (s < 0 || covers_reflex(node, a, U, c)) return kUnreached;
   if (out) {
     out->push_back({a, U, c});
-    out->insert(out->end(), fixed_.begin() + mv.fixed_begin, fixed_.begin() + mv.fixed_begin + mv.fixed_count);
+    out->insert(out->end(), fixed_.begin() + mv.fixed_begin,
+                fixed_.begin() + mv.fixed_begin + mv.fixed_count);
     if (mv.fill >= 0) {
       const auto& f = fills_[static_cast<std::size_t>(mv.fill)];
       out->insert(out->end(), f.begin(), f.end());
@@ -2100,16 +2102,16 @@ std::optional<BandResult> RingBand::band_of(const Search& s, Point& uncertified)
 // the nearest start only, and keeps its band if every score is above the
 // first bar and its ring points can be certified (certify_ring_points,
 // where coordinates are large against the cells); a ring where it finds
-// no such band gets the full program, exactly as
-// with no lean tier, so every ring that meshed without the tier meshes
-// with it and a refusal is the full program's. (With every start the lean
-// tier cost more where it fails: the 140-run's meshing took 18.2 s
-// against 17.5 with the nearest start only, 19.4 without the tier.) (The lean set is not a subset in the program's terms:
-// upper steps from edge points span at most 64 upper points, so a lean
-// band can score higher than the full one; on the disk 27.6 against 26.75
-// degrees.) Measured before it was wired in (the lean set alone, session
-// 20): on the long run of 10,003 domains two rings had no band above 20
-// degrees on it (spiral 1248, near-collinear 1989), the rest as before.
+// no such band gets the full program, exactly as with no lean tier, so
+// every ring that meshed without the tier meshes with it and a refusal is
+// the full program's. With every start the lean tier cost more where it
+// fails: the 140-run's meshing took 18.2 s against 17.5 with the nearest
+// start only, 19.4 without the tier. The lean set is not a subset in the
+// program's terms (upper steps from edge points span at most 64 upper
+// points), so a lean band can score higher than the full one: on the disk
+// 27.6 against 26.75 degrees. The lean set alone, with no full program
+// behind it (session 20), left two rings of the long run of 10,003 with
+// no band above 20 degrees (spiral 1248, near-collinear 1989).
 BandResult RingBand::run() {
   walk_ring();
   prepare_upper();

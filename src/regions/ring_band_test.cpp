@@ -331,7 +331,8 @@ RingBandOptions without_lean_tier() {
 TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
   std::vector<Point> ring;
   for (int i = 0; i < 400; ++i)
-    ring.push_back({100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
+    ring.push_back(
+        {100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
   const Domain d = Domain::from_rings({ring});
   const std::vector<BandResult> lean = bands_and_wedges(d, RingBandOptions{});
   ASSERT_EQ(lean.size(), 1u);
