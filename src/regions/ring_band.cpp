@@ -315,7 +315,8 @@ class RingBand {
     const bool cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     return (theta > opt_.fan_above && !cuttable) || (cuttable && theta > opt_.fan_acute_above);
   }
-  bool lean_at(double theta) const { return lean_ && std::fabs(theta - 180.0) < opt_.lean_fans_within_deg; }
+  // A vertex whose fan the lean tier thins (0 turns the tier off).
+  bool lean_vertex(double theta) const { return std::fabs(theta - 180.0) < opt_.lean_fans_within_deg; }
   std::vector<std::vector<EdgeCandidate>> edge_candidates();
   void add_ring_points(std::size_t k, double theta);
   void add_edge_points(std::size_t k, std::vector<EdgeCandidate>& c, std::vector<EdgeCandidate>& partners);
@@ -340,9 +341,8 @@ class RingBand {
     std::int64_t nearest_start = 0;
   };
   Search search(bool lean_tier);
-  // The band of a search that found one.
-  // None if its ring points cannot be certified (certify_ring_points;
-  // `uncertified` gets the place).
+  // The band of a search that found one; none if its ring points cannot
+  // be certified (certify_ring_points; `uncertified` gets the place).
   std::optional<BandResult> band_of(const Search& s, Point& uncertified);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
@@ -471,11 +471,10 @@ class RingBand {
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
   BigArray<LowerNode> lower_;
   BigArray<std::vector<LowerMove>> lower_moves_;
-  // Per node: the lower moves into it, as (node, index in lower_moves_).
-  // Node k's are incoming_[incoming_begin_[k] .. incoming_begin_[k + 1]).
+  // The lower moves into each node, as (node, index in lower_moves_):
+  // node k's are incoming_[incoming_begin_[k] .. incoming_begin_[k + 1]).
   std::vector<std::pair<std::uint32_t, std::uint16_t>> incoming_;
   BigArray<std::uint32_t> incoming_begin_;
-  // The moves into node k, as (node, index in lower_moves_).
   std::span<const std::pair<std::uint32_t, std::uint16_t>> incoming(std::size_t k) const {
     return {incoming_.data() + incoming_begin_[k], incoming_begin_[k + 1] - incoming_begin_[k]};
   }
@@ -740,7 +739,7 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
     while (phi < 0) phi += 360.0;
     while (phi >= 360.0) phi -= 360.0;
     for (double off : {-12.0, 0.0, 12.0})
-      if ((off == 0.0 || !lean_at(theta)) && phi + off > 5.0 && phi + off < theta - 5.0)
+      if ((off == 0.0 || !(lean_ && lean_vertex(theta))) && phi + off > 5.0 && phi + off < theta - 5.0)
         phis.push_back(phi + off);
   }
   if (!std::isfinite(to_stair)) to_stair = gv;
@@ -929,10 +928,9 @@ void RingBand::prepare_upper() {
 }
 
 bool RingBand::has_lean_fans() const {
-  if (opt_.lean_fans_within_deg <= 0) return false;
   for (const std::uint32_t e : ring_edges_) {
     const double theta = b_.interior_angle_deg(b_.edges[e].a);
-    if (gets_fan(theta) && std::fabs(theta - 180.0) < opt_.lean_fans_within_deg) return true;
+    if (gets_fan(theta) && lean_vertex(theta)) return true;
   }
   return false;
 }
