@@ -80,12 +80,13 @@ struct RingBandOptions {
   // Lean fans first: the program first runs without the ring points 12
   // degrees to either side of the nearby staircase vertices' directions at
   // the vertices within this many degrees of straight (add_ring_points),
-  // and keeps that band if it finds one above first_bar_deg; otherwise it
-  // runs on every ring point, as with 0 (no lean tier). A refusal is the
-  // full program's. On issue 3's 5,000-vertex disk the outer ring has
-  // 255,424 upper points instead of 345,808 and its band takes 1.0 s
-  // instead of 1.4 s; without the full program behind it, two of the long
-  // run's 10,003 domains had no band above 20 degrees (ring_band.cpp, run).
+  // from the nearest start, and keeps that band if it finds one above
+  // first_bar_deg whose ring points can be certified; otherwise it runs on
+  // every ring point, as with 0 (no lean tier). A refusal is the full
+  // program's. On issue 3's 5,000-vertex disk the outer ring has 255,424
+  // upper points instead of 345,808 and its band takes 0.8 s instead of
+  // 1.4 s; without the full program behind it, two of the long run's
+  // 10,003 domains had no band above 20 degrees (ring_band.cpp, run).
   double lean_fans_within_deg = 30.0;
   // Square steps (ring_band.cpp, add_square_step): the fan that takes the
   // band past a wall beside a coarse band cell. Off only to measure them.

@@ -1,6 +1,7 @@
-// An allocator for the few very large arrays of the pipeline (the feature
-// tree's per-cell facts; the band program's state tables until they became
-// a ring of rows; the band's per-node arrays): on Linux it asks for transparent huge pages, so that
+// An allocator for the very large arrays of the pipeline (the feature
+// tree's per-cell facts and edge pool, the classifier's per-cell arrays,
+// the band program's per-node arrays; its state tables until they became a
+// ring of rows): on Linux it asks for transparent huge pages, so that
 // filling a fresh array of hundreds of megabytes faults in 2 MiB pages
 // instead of 4 KiB ones (on the disk5000 benchmark the page faults of the
 // band tables cost more than the program's arithmetic on some rings).
