@@ -274,16 +274,19 @@ TEST(RingBandTeeth, AxisParallelEdgeOfSlantedRing) { expect_nice_mesh(cgshop_sim
 // screen must then keep the first's band).
 TEST(RingBandStarts, ScreenKeepsTheBandsOfEveryStart) {
   const Domain hex = io::read_domain(testdata::data_dir() + "/triangle/double_hex2.poly");
-  RingBandOptions every, first_only;
+  // The full program's starts: no lean tier (which tries the nearest start
+  // only) in any of the three.
+  RingBandOptions screen, every, first_only;
+  screen.lean_fans_within_deg = every.lean_fans_within_deg = first_only.lean_fans_within_deg = 0;
   every.screen_starts = false;
   first_only.starts = 1;
   const std::vector<BandResult> hex_first = bands_and_wedges(hex, first_only);
-  const std::vector<BandResult> hex_screened = bands_and_wedges(hex, RingBandOptions{});
+  const std::vector<BandResult> hex_screened = bands_and_wedges(hex, screen);
   ASSERT_GT(hex_screened.size(), 1u);
   EXPECT_NE(hex_screened[1].triangles, hex_first[1].triangles)
       << "no later start wins: the test lost its case";
   for (const Domain& d : {hex, capital_a(), cgshop_simple_polygon_60()}) {
-    const std::vector<BandResult> screened = bands_and_wedges(d, RingBandOptions{});
+    const std::vector<BandResult> screened = bands_and_wedges(d, screen);
     const std::vector<BandResult> solved = bands_and_wedges(d, every);
     ASSERT_EQ(screened.size(), solved.size());
     for (std::size_t r = 0; r < screened.size(); ++r)
