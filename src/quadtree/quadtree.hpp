@@ -99,7 +99,7 @@ class Quadtree {
 
   // Leaves, by index; indices of split cells are reused by nobody (they are
   // marked !leaf). Use leaves() for a compact list after building.
-  using Cells = std::vector<Cell, util::HugePageAllocator<Cell>>;
+  using Cells = util::HugePageVector<Cell>;
   const Cells& cells() const { return cells_; }
   // Room for this many cells without moving the arrays (a hint).
   void reserve(std::size_t cells) {
@@ -160,7 +160,7 @@ class Quadtree {
   std::uint32_t max_level_ = 0;
   std::vector<double> level_size_;
   Cells cells_;
-  std::vector<std::uint32_t, util::HugePageAllocator<std::uint32_t>> parent_;
+  util::HugePageVector<std::uint32_t> parent_;
   std::uint32_t balanced_upto_ = 0;
   // Per cell: balance() has made the 8 neighbours of this (split) cell.
   std::vector<std::uint8_t> neighbourhood_done_;

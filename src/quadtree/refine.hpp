@@ -142,8 +142,8 @@ class FeatureTree {
     std::uint32_t edges = 0;
     std::uint32_t verts = 0;
   };
-  std::vector<Features, util::HugePageAllocator<Features>> features_;
-  std::vector<std::uint32_t, util::HugePageAllocator<std::uint32_t>> pool_;
+  util::HugePageVector<Features> features_;
+  util::HugePageVector<std::uint32_t> pool_;
   std::vector<CentreStatus> status_;
   // Per vertex: tan(theta / 2) of an acute vertex (0 for the others) and the
   // distance within which the wedge rule leaves its cells alone.

@@ -106,10 +106,6 @@ struct UnionFind {
 
 class Classifier {
  public:
-  // The per-cell arrays (millions of cells on a large mesh) on huge pages:
-  // they grow with every classification round.
-  template <class T>
-  using PerCell = std::vector<T, util::HugePageAllocator<T>>;
   Classifier(FeatureTree& ft, const ClassifyOptions& o) : ft_(ft), qt_(ft.quadtree()), opt_(o) {
     // Per edge: its clearance in cell sides (ClassifyOptions).
     const auto& b = ft_.boundary();
@@ -134,7 +130,7 @@ class Classifier {
   // round (a crawl of tooth generations takes hundreds of rounds over the
   // same leaves; on earcut's issue35.json these facts cost more than half
   // of the meshing time when computed again each round).
-  static bool cached(PerCell<std::int8_t>& cache, std::uint32_t c, auto compute) {
+  static bool cached(util::HugePageVector<std::int8_t>& cache, std::uint32_t c, auto compute) {
     if (cache[c] < 0) cache[c] = compute() ? 1 : 0;
     return cache[c] != 0;
   }
@@ -228,16 +224,18 @@ class Classifier {
   quadtree::Quadtree& qt_;
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
-  PerCell<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
+  // The per-cell caches below (millions of cells on a large mesh) are on
+  // huge pages: they grow with every classification round.
+  util::HugePageVector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
   // Per cell, -1 until computed: in_domain, tooth_candidate, and
   // side_away_from_boundary (-2 until computed).
-  PerCell<std::int8_t> in_domain_, tooth_candidate_, away_side_;
+  util::HugePageVector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
   // Per cell, -1 until computed (again after forget_neighbourhoods): is the
   // band leaf coarser than an interior leaf behind it; the generation of
   // the finer interior neighbour that makes it a tooth (kToothGenerations:
   // none).
-  PerCell<std::int8_t> coarse_behind_;
-  PerCell<std::int32_t> tooth_trigger_;
+  util::HugePageVector<std::int8_t> coarse_behind_;
+  util::HugePageVector<std::int32_t> tooth_trigger_;
   std::vector<std::uint8_t> reflex_;
   std::vector<std::uint8_t> corner_extends_;     // per vertex: reflex, below corner_extension_below_deg
   std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides

@@ -263,12 +263,10 @@ struct Back {
   std::int16_t move;
   std::uint16_t dx;
 };
-// The band's per-node and per-point arrays: on the disk5000 benchmark's
-// outer ring a few of them hold tens of megabytes (494,641 lower nodes,
-// 15 slots per staircase vertex), whose 4 KiB page faults took about a
-// tenth of the band's time; from 2 MiB on they get huge pages.
-template <class T>
-using BigArray = std::vector<T, util::HugePageAllocator<T>>;
+// The band's per-node and per-point arrays are util::HugePageVector: on
+// the disk5000 benchmark's outer ring a few of them hold tens of megabytes
+// (494,641 lower nodes, 15 slots per staircase vertex), whose 4 KiB page
+// faults took about a tenth of the band's time.
 constexpr std::int64_t kMaxUpperStep = 400;  // points an upper step may span (solve)
 // Upper points per block of the y loop's skips (solve, build_upper_blocks).
 constexpr std::int64_t kUpperBlock = 16;
@@ -458,7 +456,7 @@ class RingBand {
   bool lean_ = false;
   // prepare_upper's wanted points and isosceles partners, per ring edge.
   std::vector<std::vector<EdgeCandidate>> candidates_, partners_;
-  BigArray<UpperPoint> upper_;
+  util::HugePageVector<UpperPoint> upper_;
   std::int64_t m_ = 0;
   // Per block of kUpperBlock upper points (by index, the last one shorter):
   // their bounding box. solve's upper steps pass over a block that
@@ -466,15 +464,15 @@ class RingBand {
   // one ulp of the band's largest coordinate.
   std::vector<PointBox> upper_boxes_;
   double coord_ulp_ = 0;
-  BigArray<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
+  util::HugePageVector<std::int64_t> next_mandatory_;  // per upper index (cyclic, may exceed m_)
 
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
-  BigArray<LowerNode> lower_;
-  BigArray<std::vector<LowerMove>> lower_moves_;
+  util::HugePageVector<LowerNode> lower_;
+  util::HugePageVector<std::vector<LowerMove>> lower_moves_;
   // The lower moves into each node, as (node, index in lower_moves_):
   // node k's are incoming_[incoming_begin_[k] .. incoming_begin_[k + 1]).
   std::vector<std::pair<std::uint32_t, std::uint16_t>> incoming_;
-  BigArray<std::uint32_t> incoming_begin_;
+  util::HugePageVector<std::uint32_t> incoming_begin_;
   std::span<const std::pair<std::uint32_t, std::uint16_t>> incoming(std::size_t k) const {
     return {incoming_.data() + incoming_begin_[k], incoming_begin_[k + 1] - incoming_begin_[k]};
   }
@@ -495,8 +493,8 @@ class RingBand {
   std::vector<SquareStep> square_steps_;
   std::vector<std::size_t> next_turn_;  // see find_turns
   std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
-  BigArray<std::int64_t> lo_, hi_;
-  BigArray<std::vector<std::uint32_t>> reflex_near_;
+  util::HugePageVector<std::int64_t> lo_, hi_;
+  util::HugePageVector<std::vector<std::uint32_t>> reflex_near_;
   std::vector<std::uint8_t> has_node_;  // per node: it exists (its slot is used; build_lower)
   // The program's table: one row of states (the node's window of upper
   // points) per lower node. A sweep writes only into the rows of the node it
@@ -511,14 +509,14 @@ class RingBand {
   // and as much of back pointers. Where the ring would not be smaller
   // (rows_ 0), every node has its own row.
   std::size_t rows_ = 0, max_row_ = 0, max_jump_ = 0, table_size_ = 0;
-  BigArray<std::int64_t> row_start_;  // per node: the slot of its first state
-  std::vector<float> value_;          // per slot (solve)
-  std::vector<Back> back_row_;        // per slot, where a keep_back solve wrote a value
-  std::vector<std::uint16_t> mask_;   // per slot (starts_beating)
+  util::HugePageVector<std::int64_t> row_start_;  // per node: the slot of its first state
+  std::vector<float> value_;                      // per slot (solve)
+  std::vector<Back> back_row_;                    // per slot, where a keep_back solve wrote a value
+  std::vector<std::uint16_t> mask_;               // per slot (starts_beating)
   // The back pointers of the states a keep_back solve reached: per node,
   // its range of backs_, in order of x.
-  BigArray<std::pair<std::uint32_t, std::uint32_t>> back_range_;
-  BigArray<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
+  util::HugePageVector<std::pair<std::uint32_t, std::uint32_t>> back_range_;
+  util::HugePageVector<std::pair<std::uint32_t, Back>> backs_;  // (x - lo_[k], back pointer)
   // The last node that the last solve reached (wrote a value into): with
   // no bar, the last node with a state worth >= 0.
   std::size_t last_reached_ = 0;
@@ -1115,12 +1113,11 @@ void RingBand::build_lower() {
 }
 
 void RingBand::build_windows() {
-  const std::vector<std::uint8_t>& has_node = has_node_;
   // Windows of upper points per node, and the reflex ring vertices nearby.
   lo_.assign(lower_.size(), 0);
   hi_.assign(lower_.size(), -1);
   reflex_near_.assign(lower_.size(), {});
-  BigArray<double> ext(static_cast<std::size_t>(4 * m_));
+  util::HugePageVector<double> ext(static_cast<std::size_t>(4 * m_));
   for (std::int64_t x = 0; x < 4 * m_; ++x) ext[static_cast<std::size_t>(x)] = up_pos(x);
   std::vector<std::int64_t> reflex_x;
   for (std::int64_t x = 0; x < 4 * m_; ++x) {
@@ -1128,7 +1125,7 @@ void RingBand::build_windows() {
     if (u.vertex >= 0 && u.fan < 0 && b_.reflex(static_cast<std::uint32_t>(u.vertex))) reflex_x.push_back(x);
   }
   for (std::size_t k = 0; k < lower_.size(); ++k) {
-    if (!has_node[k]) continue;
+    if (!has_node_[k]) continue;
     const double R = opt_.window * lower_[k].g;
     lo_[k] = std::lower_bound(ext.begin(), ext.end(), lower_[k].pos - R) - ext.begin();
     hi_[k] = (std::upper_bound(ext.begin(), ext.end(), lower_[k].pos + R) - ext.begin()) - 1;
@@ -1565,8 +1562,8 @@ struct ValueLabels {
   // Results, kept as the rows retire: the end state's value and (if kept)
   // the reached states' back pointers.
   float end_value = kUnreached;
-  BigArray<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
-  BigArray<std::pair<std::uint32_t, Back>>* backs = nullptr;
+  util::HugePageVector<std::pair<std::uint32_t, std::uint32_t>>* back_range = nullptr;
+  util::HugePageVector<std::pair<std::uint32_t, Back>>* backs = nullptr;
   using Source = float;
   Source source(std::size_t s) const { return value[s]; }
   static bool live(Source v, float bar) { return v > bar; }

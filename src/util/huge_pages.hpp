@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -58,5 +59,9 @@ struct HugePageAllocator {
     return true;
   }
 };
+
+// A std::vector whose storage comes from HugePageAllocator.
+template <class T>
+using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace nicemesh::util
