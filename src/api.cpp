@@ -44,8 +44,15 @@ constexpr double kMinAngleGuarantee = 20.0;
 // 66 degrees whose band was two cells deep above the vertex), and the 37
 // CGAL-table files all mesh; but the census's 2:1 rows lose 2 cases with
 // 65 and 4 with 70 (trapezoid corners of 60 to 68 degrees: no strip for
-// the wedge, or angles below 20), their worst 23.50 -> 21.95. Kept at 60.
-constexpr double kCutAcuteBelow = 60.0;
+// the wedge, or angles below 20), their worst 23.50 -> 21.95. Kept at 60
+// until session 22: with legs of 0.2 of the edges from 60 degrees on
+// (acute_cut.cpp, kWideLegShare) every census case meshes with 63 and no
+// row drops (the acute 45-89 row 28.23 -> 29.00: its 60-degree vertex is
+// cut), and stars with holes 1359, moderate 2391 and slit 2196 of the long
+// run mesh (vertices of 60.7 to 62.1 degrees whose band between the tip
+// triangle and the staircase was two or three cells deep: 19.6, 14.5 and
+// 16.6 degrees before); with 65 and 70 the 2:1 rows' worst falls to 23.38.
+constexpr double kCutAcuteBelow = 63.0;
 
 class StageClock {
  public:

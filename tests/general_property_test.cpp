@@ -413,28 +413,34 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // no band for 7009). Stars with holes 1823 (scaled by 1e-6, a cut of
   // 59.96 degrees) needs a band triangle on AB split at a foot
   // (acute_cut.cpp, kFootSplitTries; before, no strip plan for its wedge).
-  const std::vector<Case> cases{{Family::moderate, 1369},       {Family::near_collinear, 7009},
-                                {Family::star_holes, 1373},     {Family::star_holes, 5004},
-                                {Family::star_holes, 1823},     {Family::comb, 1290},
-                                {Family::comb, 1273},           {Family::comb, 2213},
-                                {Family::comb, 1575},           {Family::comb, 1590},
-                                {Family::slit, 1707},           {Family::slit, 5021},
-                                {Family::slit, 2086},           {Family::star_holes, 2124},
-                                {Family::comb, 1896},           {Family::comb, 5088},
-                                {Family::slit, 5109},           {Family::moderate, 5034},
-                                {Family::slit, 5053},           {Family::slit, 5106},
-                                {Family::slit, 5090},           {Family::spike, 5005},
-                                {Family::comb, 7006},           {Family::comb, 5113},
-                                {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
-                                {Family::spike, 7000},          {Family::moderate, 1008},
-                                {Family::moderate, 1011},       {Family::moderate, 1032},
-                                {Family::moderate, 1065},       {Family::moderate, 1092},
-                                {Family::spike, 5000},          {Family::spike, 5010},
-                                {Family::spike, 5011},          {Family::spike, 5014},
-                                {Family::spike, 5016},          {Family::spike, 5021},
-                                {Family::moderate, 1006},       {Family::moderate, 1024},
-                                {Family::spiral, 7009},         {Family::slit, 7002},
-                                {Family::comb, 7014},           {Family::comb, 7015}};
+  std::vector<Case> cases{{Family::moderate, 1369},       {Family::near_collinear, 7009},
+                          {Family::star_holes, 1373},     {Family::star_holes, 5004},
+                          {Family::star_holes, 1823},     {Family::comb, 1290},
+                          {Family::comb, 1273},           {Family::comb, 2213},
+                          {Family::comb, 1575},           {Family::comb, 1590},
+                          {Family::slit, 1707},           {Family::slit, 5021},
+                          {Family::slit, 2086},           {Family::star_holes, 2124},
+                          {Family::comb, 1896},           {Family::comb, 5088},
+                          {Family::slit, 5109},           {Family::moderate, 5034},
+                          {Family::slit, 5053},           {Family::slit, 5106},
+                          {Family::slit, 5090},           {Family::spike, 5005},
+                          {Family::comb, 7006},           {Family::comb, 5113},
+                          {Family::near_collinear, 7006}, {Family::near_collinear, 7003},
+                          {Family::spike, 7000},          {Family::moderate, 1008},
+                          {Family::moderate, 1011},       {Family::moderate, 1032},
+                          {Family::moderate, 1065},       {Family::moderate, 1092},
+                          {Family::spike, 5000},          {Family::spike, 5010},
+                          {Family::spike, 5011},          {Family::spike, 5014},
+                          {Family::spike, 5016},          {Family::spike, 5021},
+                          {Family::moderate, 1006},       {Family::moderate, 1024},
+                          {Family::spiral, 7009},         {Family::slit, 7002},
+                          {Family::comb, 7014},           {Family::comb, 7015}};
+  // Stars with holes 1359, moderate 2391 and slit 2196 need the cut of
+  // vertices below 63 degrees with the shorter legs of wide wedges
+  // (api.cpp, kCutAcuteBelow; acute_cut.cpp, kWideLegShare; before, angles
+  // of 19.6, 14.5 and 16.6 degrees beside vertices of 62.1, 62.0 and 60.7
+  // degrees).
+  cases.insert(cases.end(), {{Family::star_holes, 1359}, {Family::moderate, 2391}, {Family::slit, 2196}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

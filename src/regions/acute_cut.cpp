@@ -26,6 +26,21 @@ namespace {
 constexpr double kLegShare = 0.3;
 constexpr double kClearShare = 0.45;
 
+// Wide wedges (theta >= kWideWedgeFromDeg) take legs of kWideLegShare of
+// their edges. A wedge of 60 degrees or more is about as wide as it is
+// tall, so the channel beyond AB is no narrower than the wedge and a long
+// cut saves nothing there; but a long AB crosses the cell-size changes
+// along the edges, and the strips need the band's points on AB about
+// evenly spaced (the census's 2:1 trapezoid with theta 28.5, a corner of
+// 61.5 degrees: with 0.3, eleven intervals of 0.05 to 0.48 on AB and 14.7
+// degrees in the wedge). Measured with cuts below 63 degrees (session 22):
+// legs of 0.3 lose two census cases (21.95 degrees in the 2:1 rows), 0.25
+// none but the 2:1 row of theta 15-30 drops 26.72 -> 25.15, 0.2 and 0.15
+// none and no row drops; on the 37 CGAL-table files 0.2 makes 0.12 % more
+// triangles in all, 0.15 0.36 % and 0.1 0.59 %.
+constexpr double kWideWedgeFromDeg = 60.0;
+constexpr double kWideLegShare = 0.2;
+
 double length(const Point& p, const Point& q) { return std::hypot(q.x - p.x, q.y - p.y); }
 
 // A directed edge by the bit patterns of its ends.
@@ -57,8 +72,9 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // the middle: with a cut below 70 degrees instead of 60 the census's
 // trapezoid corner of 68 degrees (thirteen intervals, 0.03 of AB at one end
 // and 0.17 at the other) still had no strip after four splits (the 0.17
-// became 0.05 and 0.12), though two midpoint splits would mesh it; so the
-// cut stays below 60 (api.cpp, kCutAcuteBelow).
+// became 0.05 and 0.12), though two midpoint splits would mesh it. With
+// the shorter legs of wide wedges (kWideLegShare) the cut goes up to 63
+// degrees (api.cpp, kCutAcuteBelow).
 constexpr std::size_t kFootSplitTries = 8;
 constexpr int kMaxFootSplits = 4;
 
@@ -182,7 +198,8 @@ std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_de
           clear2, detail::squared_distance_to_segment(p, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]));
     }
     const double len_in = length(p, prev), len_out = length(p, next);
-    const double s = std::min({kLegShare * len_in, kLegShare * len_out, kClearShare * std::sqrt(clear2)});
+    const double share = theta >= kWideWedgeFromDeg ? kWideLegShare : kLegShare;
+    const double s = std::min({share * len_in, share * len_out, kClearShare * std::sqrt(clear2)});
     // Exactly on the edges where the coordinates allow (a dyadic parameter
     // within 0.1 % of the wanted one keeps |vA| = |vB| to 0.1 %).
     const double t_in = s / len_in, t_out = s / len_out;

@@ -15,7 +15,8 @@
 //
 // The size of the cut (the legs' length s):
 //   - s <= kLegShare * the length of each incident edge, so the cuts of the
-//     two ends of an edge leave its middle and never meet;
+//     two ends of an edge leave its middle and never meet (a smaller share,
+//     kWideLegShare, for wedges of 60 degrees or more: acute_cut.cpp);
 //   - s <= kClearShare * the distance from v to the nearest edge not incident
 //     to v, so v A B (inside the disc of radius s around v) holds no other
 //     boundary point, and two cuts are disjoint (their discs are);
@@ -25,7 +26,7 @@
 // This is our form of the paper's non-small-cut and constant-clearance
 // conditions for the reduced domain: AB is at distance s cos(theta / 2)
 // from v, and its clearance from the other features is a constant share of
-// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 60
+// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 63
 // degrees); why not every acute one: see the README's General engine
 // section.
 #pragma once

@@ -88,6 +88,27 @@ TEST(AcuteCut, LegsAreIsoscelesOnTheEdgesAndWithinTheirShares) {
   EXPECT_GE(la, 0.3 * edge * (1 - 1e-3));
 }
 
+TEST(AcuteCut, WideWedgesTakeShorterLegs) {
+  // The general census's 2:1 trapezoid of theta 28.5 (offset 0.37): its
+  // corner at (8, h1) is 61.5 degrees, a wide wedge, so its legs are 0.2 of
+  // the shorter incident edge (the vertical side, h1 long; the nearest
+  // other edge, the bottom side, is h1 away) instead of 0.3.
+  const double h0 = 3.37, h1 = h0 + 8 * std::tan(28.5 * std::numbers::pi / 180);
+  const detail::ValidDomain vd = detail::validate(Domain::from_rings({{{0, 0}, {8, 0}, {8, h1}, {0, h0}}}));
+  const detail::Boundary b(vd);
+  const auto cuts = plan_acute_cuts(b, 63.0);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_NEAR(cuts[0].theta_deg, 61.5, 1e-9);
+  const double la = std::hypot(cuts[0].a.x - cuts[0].v.x, cuts[0].a.y - cuts[0].v.y);
+  EXPECT_NEAR(la, 0.2 * h1, 1e-3 * 0.2 * h1);
+  // A narrow tip keeps the share of 0.3: the 3.8-degree spike of
+  // CutsOnlyTheVerticesBelowTheThreshold, whose edges are about 30 long.
+  const detail::ValidDomain spike = detail::validate(spike_domain());
+  const detail::Boundary spike_boundary(spike);
+  const AcuteCut narrow = plan_acute_cuts(spike_boundary, 63.0).at(0);
+  EXPECT_GT(std::hypot(narrow.a.x - narrow.v.x, narrow.a.y - narrow.v.y), 0.29 * 30);
+}
+
 TEST(AcuteCut, ClearanceLimitsTheCutNearOtherEdges) {
   // A 20-degree tip at the origin with a hole 1 unit in front of it: the
   // legs stay within 0.45 of the clearance, far below 0.3 of the edges.
