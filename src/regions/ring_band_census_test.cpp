@@ -49,7 +49,7 @@ constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // with slanted ones and the wedge's near lines can be clamped into their
 // far intervals (acute_wedge.cpp, kNearClamp): every case meshes.
 constexpr int kEdgeFloor = 364;        // of 364
-constexpr int kVertexFloor = 56;       // of 56
+constexpr int kVertexFloor = 72;       // of 72
 constexpr int kSizeChangeFloor = 182;  // of 182
 
 struct Row {
@@ -197,6 +197,9 @@ TEST(GeneralCensus, VertexAngles) {
   const std::vector<std::pair<std::string, std::vector<double>>> groups = {
       {"acute 1-30", {1, 2, 5, 10, 15, 20, 30}},
       {"acute 45-89", {45, 60, 75, 89}},
+      // Around the cut's threshold (api.cpp, kCutAcuteBelow = 63): cut with
+      // the wide wedges' legs below it, the band's vertex fan above.
+      {"acute 59.9-66", {59.9, 60.5, 61.5, 62.5, 62.99, 63, 64, 66}},
       {"obtuse 90.5-175", {90.5, 100, 120, 135, 150, 165, 175}},
       {"reflex 185-270.5", {185, 200, 225, 250, 270.5}},
       {"reflex 290-359", {290, 315, 340, 355, 359}},
