@@ -51,7 +51,9 @@ constexpr double kMinAngleGuarantee = 20.0;
 // cut), and stars with holes 1359, moderate 2391 and slit 2196 of the long
 // run mesh (vertices of 60.7 to 62.1 degrees whose band between the tip
 // triangle and the staircase was two or three cells deep: 19.6, 14.5 and
-// 16.6 degrees before); with 65 and 70 the 2:1 rows' worst falls to 23.38.
+// 16.6 degrees before); with 65 and 70 every case meshes too, but rows drop
+// (the 2:1 row of theta 15-30 26.72 -> 24.39; with 70 also acute 45-89
+// 29.00 -> 26.73).
 constexpr double kCutAcuteBelow = 63.0;
 
 class StageClock {
