@@ -439,8 +439,15 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // vertices below 63 degrees with the shorter legs of wide wedges
   // (api.cpp, kCutAcuteBelow; acute_cut.cpp, kWideLegShare; before, angles
   // of 19.6, 14.5 and 16.6 degrees beside vertices of 62.1, 62.0 and 60.7
-  // degrees).
-  cases.insert(cases.end(), {{Family::star_holes, 1359}, {Family::moderate, 2391}, {Family::slit, 2196}});
+  // degrees). Near-collinear runs 1092 and 2176 (offset by 1e6) need the
+  // smaller clearance of nearly straight reflex vertices (classify.hpp,
+  // nearly_straight_reflex_clearance; before, no band at a step of two
+  // cells beside a vertex of 180.0013 degrees).
+  cases.insert(cases.end(), {{Family::star_holes, 1359},
+                             {Family::moderate, 2391},
+                             {Family::slit, 2196},
+                             {Family::near_collinear, 1092},
+                             {Family::near_collinear, 2176}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

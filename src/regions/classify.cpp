@@ -238,6 +238,7 @@ class Classifier {
   util::HugePageVector<std::int32_t> tooth_trigger_;
   std::vector<std::uint8_t> reflex_;
   std::vector<std::uint8_t> corner_extends_;     // per vertex: reflex, below corner_extension_below_deg
+  std::vector<double> vertex_clearance_;         // per vertex: its clearance in cell sides (raw_interior)
   std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides
   std::vector<bool> general_ring_;               // per ring: meshed by the general band program
   std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
@@ -339,10 +340,7 @@ bool Classifier::raw_interior(std::uint32_t c) {
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-        const double clearance = !reflex_[v]           ? opt_.slanted_convex_clearance
-                                 : b.slanted_vertex(v) ? opt_.slanted_reflex_clearance
-                                                       : opt_.reflex_clearance;
-        if (std::hypot(dx, dy) < clearance * g) in = false;
+        if (std::hypot(dx, dy) < vertex_clearance_[v] * g) in = false;
         if (!corner_extends_[v]) continue;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
@@ -372,9 +370,20 @@ void Classifier::classify_leaves() {
   if (reflex_.empty()) {
     reflex_.assign(b.vertices.size(), 0);
     corner_extends_.assign(b.vertices.size(), 0);
+    vertex_clearance_.assign(b.vertices.size(), 0.0);
     for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
       reflex_[v] = b.reflex(v);
-      corner_extends_[v] = reflex_[v] && b.interior_angle_deg(v) < opt_.corner_extension_below_deg;
+      const double theta = b.interior_angle_deg(v);
+      corner_extends_[v] = reflex_[v] && theta < opt_.corner_extension_below_deg;
+      double& clearance = vertex_clearance_[v];
+      if (!reflex_[v])
+        clearance = opt_.slanted_convex_clearance;
+      else if (!b.slanted_vertex(v))
+        clearance = opt_.reflex_clearance;
+      else if (theta - 180.0 < opt_.nearly_straight_within_deg)
+        clearance = opt_.nearly_straight_reflex_clearance;
+      else
+        clearance = opt_.slanted_reflex_clearance;
     }
   }
   const std::size_t n = qt_.cells().size();
