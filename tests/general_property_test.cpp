@@ -442,7 +442,7 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // degrees). Near-collinear runs 1092 and 2176 (offset by 1e6) need the
   // smaller clearance of nearly straight reflex vertices (classify.hpp,
   // nearly_straight_reflex_clearance; before, no band at a step of two
-  // cells beside a vertex of 180.0013 degrees).
+  // cells beside vertices of 180.0013 and 180.0002 degrees).
   cases.insert(cases.end(), {{Family::star_holes, 1359},
                              {Family::moderate, 2391},
                              {Family::slit, 2196},

@@ -91,12 +91,13 @@ struct ClassifyOptions {
   // staircase beside an almost straight ring, and where the ring is nearly
   // along an axis the notch leaves a step two cells wide under the band
   // with no ring point over it, so no band triangle can stand on it
-  // (near-collinear runs 1092 and 2176 of the long run, vertices of
-  // 180.0013 degrees: no band). Such a vertex needs less room for its fan,
-  // but not none: the convex clearance of 1.0 meshes 1092 and 2176 and
-  // refuses seven other near-collinear runs (angles below 20 and one no
-  // band); 1.25 and 1.4 mesh all nine (within 0.1, 1 or 5 degrees of
-  // straight alike). Within 1 degree, on the 37 CGAL-table files 1.25 moves
+  // (near-collinear runs 1092 and 2176 of the long run, beside vertices of
+  // 180.0013 and 180.0002 degrees: no band). Such a vertex needs less room
+  // for its fan, but not none: the convex clearance of 1.0 meshes 1092 and
+  // 2176 and refuses seven other near-collinear runs (angles below 20 and
+  // one no band); 1.25 and 1.4 mesh all nine and six more near-collinear
+  // runs refused in earlier runs (within 0.1, 1 or 5 degrees of straight
+  // alike). Within 1 degree, on the 37 CGAL-table files 1.25 moves
   // six counts by at most 0.1 % and 1.4 three; within 180 degrees (every
   // slanted reflex vertex) 1.25 refuses a file and 1.4 moves 36 counts.
   double nearly_straight_reflex_clearance = 1.25;
