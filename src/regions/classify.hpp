@@ -100,7 +100,9 @@ struct ClassifyOptions {
   // alike). Within 1 degree, on the 37 CGAL-table files 1.25 moves
   // six counts by at most 0.1 % and 1.4 three; within 180 degrees (every
   // slanted reflex vertex) 1.25 refuses a file and 1.4 moves 36 counts.
-  double nearly_straight_reflex_clearance = 1.25;
+  // On a fresh set of 10,003 generated domains (seeds 3000-4428) 1.25
+  // refuses near-collinear 3493 (no band), which 1.4 and 1.5 mesh; so 1.4.
+  double nearly_straight_reflex_clearance = 1.4;
   double nearly_straight_within_deg = 1.0;
   // Clearance from convex vertices with a slanted edge, in cell sides. Such
   // a vertex is a fixed point of the ring that the band must join to the
