@@ -236,9 +236,10 @@ class Classifier {
   // none).
   util::HugePageVector<std::int8_t> coarse_behind_;
   util::HugePageVector<std::int32_t> tooth_trigger_;
-  std::vector<std::uint8_t> reflex_;
-  std::vector<std::uint8_t> corner_extends_;     // per vertex: reflex, below corner_extension_below_deg
-  std::vector<double> vertex_clearance_;         // per vertex: its clearance in cell sides (raw_interior)
+  std::vector<std::uint8_t> corner_extends_;  // per vertex: reflex, below corner_extension_below_deg
+  // Per vertex: its clearance in cell sides (raw_interior); -1 for a
+  // convex corner of axis-parallel edges, which has none.
+  std::vector<double> vertex_clearance_;
   std::vector<double> edge_alpha_;               // per boundary edge: its clearance in cell sides
   std::vector<bool> general_ring_;               // per ring: meshed by the general band program
   std::vector<std::uint16_t> tooth_generation_;  // per cell: 0, or 1 + the generation that split its parent
@@ -336,7 +337,7 @@ bool Classifier::raw_interior(std::uint32_t c) {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
       for (std::uint32_t v : ft_.vertices_near(c)) {
-        if (!reflex_[v] && !b.slanted_vertex(v)) continue;  // a convex corner of axis-parallel edges
+        if (vertex_clearance_[v] < 0) continue;  // a convex corner of axis-parallel edges
         const Point& p = b.vertices[v];
         const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
         const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
@@ -367,16 +368,17 @@ bool Classifier::raw_interior(std::uint32_t c) {
 
 void Classifier::classify_leaves() {
   const auto& b = ft_.boundary();
-  if (reflex_.empty()) {
-    reflex_.assign(b.vertices.size(), 0);
+  if (vertex_clearance_.empty()) {
     corner_extends_.assign(b.vertices.size(), 0);
     vertex_clearance_.assign(b.vertices.size(), 0.0);
     for (std::uint32_t v = 0; v < b.vertices.size(); ++v) {
-      reflex_[v] = b.reflex(v);
+      const bool reflex = b.reflex(v);
       const double theta = b.interior_angle_deg(v);
-      corner_extends_[v] = reflex_[v] && theta < opt_.corner_extension_below_deg;
+      corner_extends_[v] = reflex && theta < opt_.corner_extension_below_deg;
       double& clearance = vertex_clearance_[v];
-      if (!reflex_[v])
+      if (!reflex && !b.slanted_vertex(v))
+        clearance = -1;
+      else if (!reflex)
         clearance = opt_.slanted_convex_clearance;
       else if (!b.slanted_vertex(v))
         clearance = opt_.reflex_clearance;
