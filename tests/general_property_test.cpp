@@ -448,6 +448,10 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
                              {Family::slit, 2196},
                              {Family::near_collinear, 1092},
                              {Family::near_collinear, 2176}});
+  // Spike 3495 (a fresh set's seed) needs the graded wedge (acute_wedge.hpp):
+  // its 29.4-degree tip's cut has intervals of 0.033 to 0.25 of AB, where the
+  // nested strips alone keep 18.5 degrees.
+  cases.push_back({Family::spike, 3495});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
@@ -24,6 +25,15 @@ constexpr double kLegShifts[] = {0x1p-34, 0x1p-30, 0x1p-26, 0x1p-22};
 // from being obtuse, so that the rounding of the final doubles (and the leg
 // shift above) cannot tip it over; the exact test decides in the end.
 constexpr double kMargin = 1e-7;
+
+// Wedges whose nested strips keep less than this (degrees) are also tried
+// as graded wedges (graded_wedge), and the better of the two is kept. The
+// nested strips keep 34 degrees or more on the census's even spacings
+// (AcuteWedgeCensus.WorstAnglesOverAngleAndSpacing), so those are as
+// before; in the general census the graded wedges take the 2:1 edge row of
+// theta 30-45 from 23.50 to 26.61 degrees (a trapezoid's cut corner), the
+// others do not move.
+constexpr double kGradedBelowDeg = 30;
 
 // The legs in the frame: the left one is x = -left y, the right one
 // x = right y (the tangents of the two parts of the angle at v on either
@@ -274,43 +284,115 @@ double min_angle_except(const std::array<Point, 3>& t, const Point& apex) {
   return worst;
 }
 
-}  // namespace
+// The wedge in its frame (see the header): AB's points as they come from
+// left to right (far_world), their x (far), the ends A and B as left_end and
+// right_end with their heights, and the legs' slopes.
+struct WedgeFrame {
+  Frame frame;
+  std::vector<Point> far_world;
+  std::vector<double> far;
+  Point left_end, right_end;
+  double left_height = 0, right_height = 0, height = 0;
+  Legs legs;
+  Point to_frame(const Point& p) const {
+    const Point d = minus(p, frame.origin);
+    return {dot(d, frame.ex), dot(d, frame.ey)};
+  }
+};
 
-AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
-  AcuteWedge failed;
-  failed.exact_on_legs = false;
-  if (ab.size() < 2) return failed;
+// The frame of the wedge v, ab; false if it is not a proper acute wedge
+// with its points in order along AB.
+bool wedge_frame(const Point& v, const std::vector<Point>& ab, WedgeFrame& wf) {
+  if (ab.size() < 2) return false;
   // A proper acute wedge (exact): v off AB and the angle at v below 90.
   if (geometry::orient2d(v, ab.front(), ab.back()) == 0 ||
       geometry::dot_sign(v, ab.front(), ab.back()) <= 0) {
-    return failed;
+    return false;
   }
   // The frame: v at the origin, AB horizontal above it, so that the strips
   // lie between lines parallel to AB (up to the rounding of the points on
   // it) and the far line runs from left (x < 0) to right.
-  std::vector<Point> far_world(ab);
+  wf.far_world = ab;
   Point ex = minus(ab.back(), ab.front());
   const double base = std::hypot(ex.x, ex.y);
   ex = {ex.x / base, ex.y / base};
   if (geometry::orient2d(ab.front(), ab.back(), v) > 0) {  // v on the left of A -> B: go from B to A
-    std::reverse(far_world.begin(), far_world.end());
+    std::reverse(wf.far_world.begin(), wf.far_world.end());
     ex = {-ex.x, -ex.y};
   }
-  const Frame frame{v, ex, {-ex.y, ex.x}};
-  std::vector<double> far(far_world.size());
-  for (std::size_t k = 0; k < far.size(); ++k) {
-    far[k] = dot(minus(far_world[k], v), frame.ex);
-    if (k > 0 && !(far[k] > far[k - 1])) return failed;  // not in order along AB
+  wf.frame = Frame{v, ex, {-ex.y, ex.x}};
+  wf.far.resize(wf.far_world.size());
+  for (std::size_t k = 0; k < wf.far.size(); ++k) {
+    wf.far[k] = dot(minus(wf.far_world[k], v), wf.frame.ex);
+    if (k > 0 && !(wf.far[k] > wf.far[k - 1])) return false;  // not in order along AB
   }
-  const Point left_end = far_world.front(), right_end = far_world.back();
-  const double left_height = dot(minus(left_end, v), frame.ey);
-  const double right_height = dot(minus(right_end, v), frame.ey);
-  const double height = 0.5 * (left_height + right_height);
-  const Legs legs{-far.front() / height, far.back() / height};
+  wf.left_end = wf.far_world.front();
+  wf.right_end = wf.far_world.back();
+  wf.left_height = dot(minus(wf.left_end, v), wf.frame.ey);
+  wf.right_height = dot(minus(wf.right_end, v), wf.frame.ey);
+  wf.height = 0.5 * (wf.left_height + wf.right_height);
+  wf.legs = Legs{-wf.far.front() / wf.height, wf.far.back() / wf.height};
   // Strips need the foot of v strictly inside AB (it is, for a cut near
   // isosceles); a single interval is the triangle v A B itself.
-  if (far.size() > 2 && !(legs.left > 0 && legs.right > 0)) return failed;
-  double y_far = height;
+  return wf.far.size() <= 2 || (wf.legs.left > 0 && wf.legs.right > 0);
+}
+
+// The strip between the far and near lines (world points, n + 1 and n), by
+// the strip rule, counter-clockwise.
+void strip_triangles(const std::vector<Point>& far_world, const std::vector<Point>& near_world,
+                     std::vector<std::array<Point, 3>>& strip) {
+  const std::size_t n = near_world.size();
+  strip.clear();
+  for (std::size_t k = 0; k < n; ++k) strip.push_back({far_world[k + 1], far_world[k], near_world[k]});
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    strip.push_back({near_world[k], near_world[k + 1], far_world[k + 1]});
+}
+
+bool all_nice(const std::vector<std::array<Point, 3>>& triangles) {
+  return std::all_of(triangles.begin(), triangles.end(),
+                     [](const std::array<Point, 3>& t) { return geometry::nice_triangle(t[0], t[1], t[2]); });
+}
+
+// The near line's leg points at parameters tl and tr along v -> left_end
+// and v -> right_end (geometry::point_on_segment with the given shift).
+// When they are the apex triangle's base (two intervals left) they go on or
+// outside their legs, so that its angle at v is not below the input angle.
+// Returns whether both are exactly on the legs.
+bool place_leg_points(const Point& v, const WedgeFrame& wf, double tl, double tr, double shift,
+                      std::vector<Point>& near_world) {
+  const std::size_t n = near_world.size();
+  const auto on_left = geometry::point_on_segment(v, wf.left_end, tl, shift);
+  const auto on_right = geometry::point_on_segment(v, wf.right_end, tr, shift);
+  near_world[0] = on_left.p;
+  near_world[n - 1] = on_right.p;
+  if (n == 2) {
+    near_world[0] = geometry::round_to_side(near_world[0], v, wf.left_end,
+                                            -geometry::orient2d(v, wf.left_end, wf.right_end),
+                                            2 * geometry::largest_ulp(v, wf.left_end));
+    near_world[1] = geometry::round_to_side(near_world[1], v, wf.right_end,
+                                            -geometry::orient2d(v, wf.right_end, wf.left_end),
+                                            2 * geometry::largest_ulp(v, wf.right_end));
+  }
+  return on_left.exact && on_right.exact;
+}
+
+void finish(const Point& v, AcuteWedge& out) {
+  out.min_angle_off_apex = 180;
+  for (const auto& t : out.triangles)
+    out.min_angle_off_apex = std::min(out.min_angle_off_apex, min_angle_except(t, v));
+}
+
+// Nested strips between lines parallel to AB (the header).
+AcuteWedge nested_strips(const Point& v, const std::vector<Point>& ab) {
+  AcuteWedge failed;
+  failed.exact_on_legs = false;
+  WedgeFrame wf;
+  if (!wedge_frame(v, ab, wf)) return failed;
+  const Frame& frame = wf.frame;
+  const Legs& legs = wf.legs;
+  std::vector<double> far = wf.far;
+  std::vector<Point> far_world = wf.far_world;
+  double y_far = wf.height;
 
   AcuteWedge out;
   std::vector<Point> near_world;
@@ -325,31 +407,13 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
     bool legs_exact = false;
     const auto realize = [&](const StripPlan& plan, double shift, bool want_exact) {
       const double y_near = y_far - plan.h;
-      const auto on_left = geometry::point_on_segment(v, left_end, y_near / left_height, shift);
-      const auto on_right = geometry::point_on_segment(v, right_end, y_near / right_height, shift);
-      legs_exact = on_left.exact && on_right.exact;
-      if (want_exact && !legs_exact) return false;
       near_world.assign(n, Point{});
-      near_world[0] = on_left.p;
-      near_world[n - 1] = on_right.p;
-      if (n == 2) {
-        // The apex triangle's base: leg points on or outside their legs, so
-        // that its angle at v is not below the input angle.
-        near_world[0] =
-            geometry::round_to_side(near_world[0], v, left_end, -geometry::orient2d(v, left_end, right_end),
-                                    2 * geometry::largest_ulp(v, left_end));
-        near_world[1] =
-            geometry::round_to_side(near_world[1], v, right_end, -geometry::orient2d(v, right_end, left_end),
-                                    2 * geometry::largest_ulp(v, right_end));
-      }
+      legs_exact =
+          place_leg_points(v, wf, y_near / wf.left_height, y_near / wf.right_height, shift, near_world);
+      if (want_exact && !legs_exact) return false;
       for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = frame.to_world(plan.near[k], y_near);
-      strip.clear();
-      for (std::size_t k = 0; k < n; ++k) strip.push_back({far_world[k + 1], far_world[k], near_world[k]});
-      for (std::size_t k = 0; k + 1 < n; ++k)
-        strip.push_back({near_world[k], near_world[k + 1], far_world[k + 1]});
-      return std::all_of(strip.begin(), strip.end(), [](const std::array<Point, 3>& t) {
-        return geometry::nice_triangle(t[0], t[1], t[2]);
-      });
+      strip_triangles(far_world, near_world, strip);
+      return all_nice(strip);
     };
     // The first plan of the list that passes, exact leg points first (a
     // point off the input segment is a defect the checker has to tolerate),
@@ -384,11 +448,225 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
   const std::array<Point, 3> apex{v, far_world[1], far_world[0]};
   if (!geometry::nice_triangle(apex[0], apex[1], apex[2])) return failed;
   out.triangles.push_back(apex);
-
-  out.min_angle_off_apex = 180;
-  for (const auto& t : out.triangles)
-    out.min_angle_off_apex = std::min(out.min_angle_off_apex, min_angle_except(t, v));
+  finish(v, out);
   return out;
+}
+
+// Graded wedges. Strips between parallel lines need the band's points on
+// AB about evenly spaced: a strip of height h fits a far interval of length
+// l only if its triangle's angles hold, about h <= 2.8 l for the apex angle
+// of a short interval and h >= l / 2.8 for the base angles of a long one
+// (at 20 degrees), so one height serves at most a ratio of about 8 between
+// intervals, and less at the ends (AcuteWedge.BandPointsThatNoBlendFits).
+// The band puts such spacings on AB where the cell size changes along the
+// cut (spike 3495 of a fresh property run: 29.4 degrees, intervals of 0.033
+// to 0.25 of AB, the nested strips 18.5 degrees). A first strip whose near
+// line is tilted can be shallow under the short intervals and deep under
+// the long ones; its near points, once every triangle keeps the strip's
+// quality, are spread as evenly as the strip allows, and the nested strips
+// below it see an even far line (spike 3495: 30.0 degrees in the tilted
+// strip, 28.4 in all).
+
+// Largest cotangent of the triangle (a, b, c), which must be counter-
+// clockwise and non-obtuse with kMargin; kInfeasible otherwise (its
+// smallest angle has the largest cotangent).
+double triangle_cot(const Point& a, const Point& b, const Point& c) {
+  const double abx = b.x - a.x, aby = b.y - a.y, acx = c.x - a.x, acy = c.y - a.y;
+  const double cross = abx * acy - aby * acx;
+  if (!(cross > 0)) return kInfeasible;
+  const double bcx = c.x - b.x, bcy = c.y - b.y;
+  const double at_a = abx * acx + aby * acy, at_b = -(abx * bcx + aby * bcy), at_c = acx * bcx + acy * bcy;
+  const double margin = kMargin * cross;
+  if (at_a < margin || at_b < margin || at_c < margin) return kInfeasible;
+  return std::max({at_a, at_b, at_c}) / cross;
+}
+
+// Cotangent of the angle at o turning counter-clockwise from u to w, which
+// must be below 90 degrees with kMargin; kInfeasible otherwise.
+double corner_cot(const Point& o, const Point& u, const Point& w) {
+  const double ux = u.x - o.x, uy = u.y - o.y, wx = w.x - o.x, wy = w.y - o.y;
+  const double cross = ux * wy - uy * wx;
+  if (!(cross > 0)) return kInfeasible;
+  const double d = ux * wx + uy * wy;
+  return d < kMargin * cross ? kInfeasible : d / cross;
+}
+
+// The tilted strip's near points are spread evenly within this quality
+// (or the strip's best, if lower).
+constexpr double kEvenWithinDeg = 30;
+// Leg points of the tilted near line: depths along each leg of 0.25 to 4
+// times the end interval there, on a geometric grid of kTiltSteps each.
+constexpr int kTiltSteps = 20;
+// Samples per far interval for the tilted strip's interior near points.
+constexpr int kTiltSamples = 40;
+// The best tilted strips that get the nested strips below them.
+constexpr int kTiltTries = 12;
+// Below a tilted strip whose nested strips keep less than kGradedBelowDeg,
+// the next strip may be tilted too, down to kGradedLevels tilted strips,
+// each deeper one on a coarser grid (kDeepSteps) with fewer tries
+// (kDeepTries). On the uneven census (AcuteWedgeCensus.UnevenSpacingFromSizeChanges,
+// 702 cases) one level leaves 20 wedges failed (the nested strips alone
+// 103), two 3, three none; the spike 3495 wedge 28.4 -> 29.4 degrees.
+constexpr int kGradedLevels = 3;
+constexpr int kDeepTries = 2;
+constexpr int kDeepSteps = 8;
+
+struct TiltedPlan {
+  std::vector<Point> near;  // frame coordinates; near[0] on the left leg, near.back() on the right
+  double tl = 0, tr = 0;    // the leg points' parameters along v -> A and v -> B (frame: left and right ends)
+  double cot = kInfeasible;
+};
+
+// The strip below AB (frame points far, horizontal, far[0] = pl on the left
+// leg, far.back() = pr on the right) whose near line runs straight from
+// tl pl to tr pr, its interior points chosen by dynamic programming along
+// the strip as in chain_strip. The near line's corners with the legs (those
+// of the next strip's end triangles, or of the apex triangle) are in the
+// score. Without a cap the plan maximizes the strip's smallest angle; with
+// a cap (a cotangent) every triangle stays within it and the plan makes the
+// near intervals as even as it can (least squares of their deviations from
+// the mean, relative).
+TiltedPlan tilted_strip(const std::vector<Point>& far, double tl, double tr, double cap = kInfeasible) {
+  const std::size_t n = far.size() - 1;
+  TiltedPlan plan;
+  plan.tl = tl;
+  plan.tr = tr;
+  const Point origin{0, 0};
+  const Point t0{tl * far[0].x, tl * far[0].y}, t1{tr * far[n].x, tr * far[n].y};
+  const double ends = std::max(corner_cot(t0, origin, t1), corner_cot(t1, t0, origin));
+  const auto position = [&](std::size_t k, int i) -> Point {
+    if (k == 0) return t0;
+    if (k == n - 1) return t1;
+    const double x = far[k].x + (far[k + 1].x - far[k].x) * (i + 0.5) / kTiltSamples;
+    return {x, t0.y + (x - t0.x) / (t1.x - t0.x) * (t1.y - t0.y)};
+  };
+  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : kTiltSamples; };
+  const bool even = cap != kInfeasible;
+  const double mean = std::hypot(t1.x - t0.x, t1.y - t0.y) / static_cast<double>(n - 1);
+  // worst[i]: the worst cotangent left of t_k at its i-th position on the
+  // chosen path; spread[i]: that path's squared deviations (with a cap).
+  std::vector<double> worst{std::max(ends, triangle_cot(far[1], far[0], t0))}, spread{0.0}, next_worst,
+      next_spread;
+  if (worst[0] > cap) return plan;  // kInfeasible > any cap
+  std::vector<std::vector<int>> from(n);
+  for (std::size_t k = 1; k < n; ++k) {
+    next_worst.assign(static_cast<std::size_t>(samples(k)), kInfeasible);
+    next_spread.assign(next_worst.size(), kInfeasible);
+    from[k].assign(next_worst.size(), -1);
+    for (int i = 0; i < samples(k); ++i) {
+      const auto ii = static_cast<std::size_t>(i);
+      const Point t = position(k, i);
+      const double own = triangle_cot(far[k + 1], far[k], t);
+      if (own > cap) continue;
+      for (int j = 0; j < samples(k - 1); ++j) {
+        const auto jj = static_cast<std::size_t>(j);
+        if (worst[jj] == kInfeasible) continue;
+        const Point s = position(k - 1, j);
+        const double c = std::max({own, worst[jj], triangle_cot(s, t, far[k])});
+        if (c > cap) continue;
+        if (even) {
+          const double dev = std::hypot(t.x - s.x, t.y - s.y) / mean - 1;
+          if (spread[jj] + dev * dev >= next_spread[ii]) continue;
+          next_spread[ii] = spread[jj] + dev * dev;
+        } else if (c >= next_worst[ii]) {
+          continue;
+        }
+        next_worst[ii] = c;
+        from[k][ii] = j;
+      }
+    }
+    worst.swap(next_worst);
+    spread.swap(next_spread);
+  }
+  if (worst[0] == kInfeasible) return plan;
+  plan.cot = worst[0];
+  plan.near.resize(n);
+  int i = 0;
+  for (std::size_t k = n - 1;; --k) {
+    plan.near[k] = position(k, i);
+    if (k == 0) break;
+    i = from[k][static_cast<std::size_t>(i)];
+  }
+  return plan;
+}
+
+// A first strip with a tilted near line (the best kTiltTries of the leg
+// grid, evened within kEvenWithinDeg), then nested strips below it; the
+// best wedge of those.
+AcuteWedge graded_wedge(const Point& v, const std::vector<Point>& ab, int levels, int tries, int steps) {
+  AcuteWedge best;
+  best.exact_on_legs = false;
+  WedgeFrame wf;
+  if (!wedge_frame(v, ab, wf) || wf.far.size() <= 2) return best;
+  const std::size_t n = wf.far.size() - 1;
+  std::vector<Point> far(wf.far.size());
+  for (std::size_t k = 0; k <= n; ++k) far[k] = wf.to_frame(wf.far_world[k]);
+  const double left_leg = std::hypot(far[0].x, far[0].y), right_leg = std::hypot(far[n].x, far[n].y);
+  const double even_cot = 1 / std::tan(kEvenWithinDeg * (std::numbers::pi / 180));
+  std::vector<TiltedPlan> plans;
+  for (int a = 0; a < steps; ++a)
+    for (int b = 0; b < steps; ++b) {
+      const auto depth = [&](int step) {
+        return 0.25 * std::pow(16.0, static_cast<double>(step) / (steps - 1));
+      };
+      const double tl = 1 - depth(a) * (far[1].x - far[0].x) / left_leg;
+      const double tr = 1 - depth(b) * (far[n].x - far[n - 1].x) / right_leg;
+      if (!(tl > 0.02) || !(tr > 0.02)) continue;
+      const TiltedPlan best_strip = tilted_strip(far, tl, tr);
+      if (best_strip.cot == kInfeasible) continue;
+      TiltedPlan evened = tilted_strip(far, tl, tr, std::max(best_strip.cot, even_cot));
+      if (evened.cot != kInfeasible) plans.push_back(std::move(evened));
+    }
+  std::sort(plans.begin(), plans.end(),
+            [](const TiltedPlan& x, const TiltedPlan& y) { return x.cot < y.cot; });
+  std::vector<Point> near_world(n);
+  std::vector<std::array<Point, 3>> strip;
+  int tried = 0;
+  for (const TiltedPlan& plan : plans) {
+    if (tried == tries) break;
+    // A wedge is no better than its first strip: sorted, no later plan beats the best.
+    if (std::atan(1 / plan.cot) * (180 / std::numbers::pi) <= best.min_angle_off_apex) break;
+    for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = wf.frame.to_world(plan.near[k].x, plan.near[k].y);
+    bool passed = false, legs_exact = false;
+    // Exact leg points first, as nested_strips.
+    for (const bool want_exact : {true, false}) {
+      for (const double shift : kLegShifts) {
+        legs_exact = place_leg_points(v, wf, plan.tl, plan.tr, shift, near_world);
+        if (want_exact && !legs_exact) continue;
+        strip_triangles(wf.far_world, near_world, strip);
+        if ((passed = all_nice(strip))) break;
+        if (!want_exact) break;
+      }
+      if (passed) break;
+    }
+    if (!passed) continue;
+    ++tried;
+    AcuteWedge rest = nested_strips(v, near_world);
+    if (levels > 1 && rest.min_angle_off_apex < kGradedBelowDeg) {
+      AcuteWedge deeper = graded_wedge(v, near_world, levels - 1, kDeepTries, kDeepSteps);
+      if (deeper.min_angle_off_apex > rest.min_angle_off_apex) rest = std::move(deeper);
+    }
+    if (rest.min_angle_off_apex < 0) continue;
+    AcuteWedge w;
+    w.triangles = strip;
+    w.triangles.insert(w.triangles.end(), rest.triangles.begin(), rest.triangles.end());
+    w.exact_on_legs = legs_exact && rest.exact_on_legs;
+    w.graded = true;
+    finish(v, w);
+    if (w.min_angle_off_apex > best.min_angle_off_apex) best = std::move(w);
+  }
+  return best;
+}
+
+}  // namespace
+
+AcuteWedge nested_strip_wedge(const Point& v, const std::vector<Point>& ab) { return nested_strips(v, ab); }
+
+AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
+  AcuteWedge nested = nested_strips(v, ab);
+  if (nested.min_angle_off_apex >= kGradedBelowDeg) return nested;
+  AcuteWedge graded = graded_wedge(v, ab, kGradedLevels, kTiltTries, kTiltSteps);
+  return graded.min_angle_off_apex > nested.min_angle_off_apex ? graded : nested;
 }
 
 }  // namespace nicemesh::regions

@@ -32,6 +32,19 @@
 // interval, maximizing the strip's smallest angle; once used, they go
 // first for the rest of the wedge. Planning keeps right angles 1e-7 of h
 // away from obtuse.
+//
+// Graded wedges: parallel strips fit the band's points on AB only where
+// they are about evenly spaced (one height for a short and a long interval
+// holds the angles for a length ratio of about 8 at 20 degrees, less at the
+// ends). Where the nested strips keep less than 30 degrees, the wedge is
+// also built with a first strip whose near line is tilted, from a leg point
+// at depth 0.25 to 4 times the end interval on one leg to one on the other
+// (a grid), shallow under short intervals and deep under long ones: its
+// interior near points chosen by dynamic programming along the strip (the
+// strip's smallest angle, with the near line's corners at the legs), then
+// spread as evenly as a strip within min(30 degrees, that angle) allows;
+// the nested strips mesh the rest below it, or, where they keep less than
+// 30 degrees, another tilted strip (up to three). The better wedge is kept.
 #pragma once
 
 #include <array>
@@ -44,6 +57,7 @@ struct AcuteWedge {
   std::vector<std::array<Point, 3>> triangles;  // counter-clockwise, tile the triangle v A B exactly
   double min_angle_off_apex = -1;               // smallest angle at any corner except the apex v (-1: failed)
   bool exact_on_legs = true;  // every point put on the legs vA, vB is exactly on the segment
+  bool graded = false;        // the first strip's near line is tilted (graded wedge, below)
 };
 
 // Triangulates the triangle (v, A, B), A = ab.front(), B = ab.back(), where
@@ -64,5 +78,9 @@ struct AcuteWedge {
 // A failed result (min_angle_off_apex = -1, no triangles) means no strip
 // passed the exact test; the census (acute_wedge_test.cpp) has none.
 AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab);
+
+// The nested strips alone, without the graded alternative (for the census,
+// which compares the two).
+AcuteWedge nested_strip_wedge(const Point& v, const std::vector<Point>& ab);
 
 }  // namespace nicemesh::regions

@@ -53,11 +53,10 @@ struct WedgeInput {
   std::vector<Point> ab;
 };
 
-// The wedge of angle theta at v with m intervals on AB: the end intervals
-// gap_a and gap_b times the middle ones (for m = 2 their ratio is what
-// counts). `flip` swaps the orientation of (v, A, B).
-WedgeInput make_wedge(double theta_deg, int m, double gap_a, double gap_b, FrameKind kind, bool flip,
-                      std::mt19937_64& rng) {
+// The wedge of angle theta at v whose intervals on AB, from A, have the
+// given relative lengths. `flip` swaps the orientation of (v, A, B).
+WedgeInput make_wedge_with_intervals(double theta_deg, const std::vector<double>& lengths, FrameKind kind,
+                                     bool flip, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(0, 1);
   const double phi = 2 * std::numbers::pi * unit(rng);
   double width = 1;
@@ -89,14 +88,7 @@ WedgeInput make_wedge(double theta_deg, int m, double gap_a, double gap_b, Frame
     a = {std::round(a.x), std::round(a.y)};
     b = {std::round(b.x), std::round(b.y)};
   }
-  std::vector<double> lengths;
-  if (m == 1) {
-    lengths = {1};
-  } else {
-    lengths.assign(static_cast<std::size_t>(m), 1.0);
-    lengths.front() = gap_a;
-    lengths.back() = gap_b;
-  }
+  const int m = static_cast<int>(lengths.size());
   double total = 0;
   for (double l : lengths) total += l;
   WedgeInput in{v, {a}};
@@ -107,6 +99,22 @@ WedgeInput make_wedge(double theta_deg, int m, double gap_a, double gap_b, Frame
   }
   in.ab.push_back(b);
   return in;
+}
+
+// The wedge of angle theta at v with m intervals on AB: the end intervals
+// gap_a and gap_b times the middle ones (for m = 2 their ratio is what
+// counts). `flip` swaps the orientation of (v, A, B).
+WedgeInput make_wedge(double theta_deg, int m, double gap_a, double gap_b, FrameKind kind, bool flip,
+                      std::mt19937_64& rng) {
+  std::vector<double> lengths;
+  if (m == 1) {
+    lengths = {1};
+  } else {
+    lengths.assign(static_cast<std::size_t>(m), 1.0);
+    lengths.front() = gap_a;
+    lengths.back() = gap_b;
+  }
+  return make_wedge_with_intervals(theta_deg, lengths, kind, flip, rng);
 }
 
 bool less_point(const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); }
@@ -303,6 +311,130 @@ TEST(AcuteWedgeCensus, WorstAnglesOverAngleAndSpacing) {
   EXPECT_GE(worst, kWorstAngle) << worst_case;
 }
 
+// The band's points on AB where the cell size changes along the cut:
+// intervals in runs whose lengths differ by factors of 2, 4 or 8 (a step
+// from one size to the next, a short or a long end interval, a fine run in
+// the middle, and a staircase 1 1 2 2 4 4 8 8 as the 2:1 balance grades
+// it), over the cut's angles (up to 63 degrees, api.cpp kCutAcuteBelow) and
+// 3 to 10 intervals. Spacings like these stopped the nested strips alone
+// (spike 3495 of a fresh property run). The table gives, per pattern and
+// for narrow (1-40 degrees) and wide (50-62.9) wedges, the worst angle off
+// the apex of the nested strips alone and of the wedge (acute_vertex_wedge:
+// nested or graded), every wedge checked exactly.
+TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
+  const auto start = std::chrono::steady_clock::now();
+  const double thetas[] = {1, 5, 10, 20, 30, 40, 50, 60, 62.9};
+  const int ms[] = {3, 4, 5, 6, 8, 10};
+  struct Pattern {
+    const char* name;
+    double ratio;
+    std::vector<double> (*lengths)(int m, double r);
+  };
+  const auto step = [](int m, double r) {
+    std::vector<double> l(static_cast<std::size_t>(m), 1.0);
+    for (int k = m / 2; k < m; ++k) l[static_cast<std::size_t>(k)] = r;
+    return l;
+  };
+  const auto short_end = [](int m, double r) {
+    std::vector<double> l(static_cast<std::size_t>(m), 1.0);
+    l.front() = 1 / r;
+    return l;
+  };
+  const auto long_end = [](int m, double r) {
+    std::vector<double> l(static_cast<std::size_t>(m), 1.0);
+    l.front() = r;
+    return l;
+  };
+  const auto fine_middle = [](int m, double r) {
+    std::vector<double> l(static_cast<std::size_t>(m), r);
+    for (int k = m / 3; k < m - m / 3; ++k) l[static_cast<std::size_t>(k)] = 1;
+    return l;
+  };
+  const auto staircase = [](int m, double r) {
+    std::vector<double> l;
+    for (int k = 0; k < m; ++k) l.push_back(std::min(r, std::pow(2.0, k / 2)));
+    return l;
+  };
+  std::vector<Pattern> patterns;
+  for (const double r : {2.0, 4.0, 8.0}) {
+    patterns.push_back({"step", r, step});
+    patterns.push_back({"short end", r, short_end});
+    patterns.push_back({"long end", r, long_end});
+    patterns.push_back({"fine middle", r, fine_middle});
+  }
+  patterns.push_back({"staircase", 8, staircase});
+  struct Row {
+    Worst nested[2], wedge[2];
+    int nested_failed[2] = {0, 0};
+    int graded = 0;
+  };
+  std::vector<Row> rows(patterns.size());
+  std::mt19937_64 rng(20261223);
+  int cases = 0, failures = 0;
+  for (std::size_t pi = 0; pi < patterns.size(); ++pi)
+    for (const double theta : thetas)
+      for (const int m : ms) {
+        const Pattern& pattern = patterns[pi];
+        const int wide = theta >= 45 ? 1 : 0;
+        const FrameKind kind = kFrameKinds[cases % 4];
+        const bool flip = (cases / 4) % 2 == 1;
+        const WedgeInput in =
+            make_wedge_with_intervals(theta, pattern.lengths(m, pattern.ratio), kind, flip, rng);
+        ++cases;
+        char where[200];
+        std::snprintf(where, sizeof where, "theta %.1f %s (ratio %g) m %d frame %s%s", theta, pattern.name,
+                      pattern.ratio, m, frame_name(kind), flip ? " flipped" : "");
+        Row& row = rows[pi];
+        const AcuteWedge nested = nested_strip_wedge(in.v, in.ab);
+        if (nested.min_angle_off_apex < 0) {
+          ++row.nested_failed[wide];
+        } else {
+          row.nested[wide].angle = std::min(row.nested[wide].angle, nested.min_angle_off_apex);
+          ++row.nested[wide].cases;
+        }
+        const AcuteWedge w = acute_vertex_wedge(in.v, in.ab);
+        const std::string problem = check_wedge(in, w, false);
+        if (!problem.empty()) {
+          if (++failures <= 10) ADD_FAILURE() << where << ": " << problem;
+          continue;
+        }
+        // Never worse than the nested strips alone.
+        EXPECT_GE(w.min_angle_off_apex, nested.min_angle_off_apex) << where;
+        row.graded += w.graded ? 1 : 0;
+        row.wedge[wide].angle = std::min(row.wedge[wide].angle, w.min_angle_off_apex);
+        ++row.wedge[wide].cases;
+      }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("acute wedge census, uneven spacing: %d cases, %d failed, %.1f s\n", cases, failures, seconds);
+  std::printf("worst min angle off the apex (degrees); -1: some case failed\n");
+  std::printf("%-12s %5s | %13s %13s | %13s %13s | %6s %6s\n", "pattern", "ratio", "nested 1-40",
+              "wedge 1-40", "nested 50-63", "wedge 50-63", "nested", "graded");
+  std::printf("%-12s %5s | %13s %13s | %13s %13s | %6s %6s\n", "", "", "", "", "", "", "failed", "");
+  const auto cell = [](const Worst& w, int failed) { return failed > 0 || w.cases == 0 ? -1.0 : w.angle; };
+  for (std::size_t pi = 0; pi < patterns.size(); ++pi) {
+    const Row& row = rows[pi];
+    std::printf("%-12s %5g | %13.2f %13.2f | %13.2f %13.2f | %6d %6d\n", patterns[pi].name,
+                patterns[pi].ratio, cell(row.nested[0], row.nested_failed[0]), cell(row.wedge[0], 0),
+                cell(row.nested[1], row.nested_failed[1]), cell(row.wedge[1], 0),
+                row.nested_failed[0] + row.nested_failed[1], row.graded);
+  }
+  EXPECT_EQ(failures, 0);
+  // Floors measured today: spacings of ratio 2 keep the nested strips'
+  // quality; ratio 4 on narrow wedges gets above 24 degrees. The rest of the
+  // table (ratio 4 on wide wedges, ratio 8) is below G3's 20 degrees in
+  // places: in the engine the foot splits (acute_cut.cpp) add points on AB
+  // there, or the domain is refused.
+  for (std::size_t pi = 0; pi < patterns.size(); ++pi) {
+    if (patterns[pi].ratio == 2) {
+      EXPECT_GE(rows[pi].wedge[0].angle, 32.5) << patterns[pi].name;
+      EXPECT_GE(rows[pi].wedge[1].angle, 32.5) << patterns[pi].name;
+    }
+    if (patterns[pi].ratio == 4) {
+      EXPECT_GE(rows[pi].wedge[0].angle, 24.5) << patterns[pi].name;
+    }
+  }
+}
+
 // A single interval on AB: the wedge is the one triangle v A B, whatever the
 // angle, so a 1 degree input angle stays whole with 89.5 degree base angles.
 TEST(AcuteWedge, OneDegreeSingleIntervalIsOneTriangle) {
@@ -343,7 +475,8 @@ TEST(AcuteWedge, OneDegreeTwoIntervals) {
 // leaves along its vertical edge. Blends of the uniform spread and the far
 // midpoints alone made the long end interval grow from strip to strip
 // (28.8, 33.4, 38.1) and the wedge kept 18.96 degrees; near points clamped
-// into the middle of their far intervals (kNearClamp) keep 25.4.
+// into the middle of their far intervals (kNearClamp) keep 25.4, and the
+// graded wedge (its first strip tilted) 32.9.
 TEST(AcuteWedge, UnevenBandPointsOnAB) {
   const double intervals[] = {5.74, 7, 14.2, 11.4, 13.4, 10.9, 8.29, 14, 16.6, 28.1, 21.6, 28.8};
   double total = 0;
@@ -362,15 +495,16 @@ TEST(AcuteWedge, UnevenBandPointsOnAB) {
   ab.push_back(b);
   const AcuteWedge w = acute_vertex_wedge(v, ab);
   std::printf("uneven A B (12 intervals, 30.26 degrees): %.3f\n", w.min_angle_off_apex);
-  EXPECT_GE(w.min_angle_off_apex, 24.0);
+  EXPECT_GE(w.min_angle_off_apex, 32.5);  // 25.44 with the nested strips alone
 }
 
 // Cuts whose band points on AB leave no blended strip (uneven intervals,
 // 0.4 to 2 times the mean, at angles of 50 to 60 degrees): the long
 // property run refused these star-with-holes domains with "could not mesh
 // the cut v A B" until the chain plans (acute_wedge.cpp, chain_strip). The
-// points are the engine's, written with 17 digits; the wedges now keep
-// 24.93, 28.48 and 30.55 degrees (without the chain plans all three fail).
+// points are the engine's, written with 17 digits; the nested strips keep
+// 24.93, 28.48 and 30.55 degrees (without the chain plans all three fail),
+// the wedges (graded where that is better) 36.12, 30.61 and 30.55.
 // Star with holes 1823's cut (9 intervals, 1.48 and 0.37 times the mean at
 // the ends, 59.96 degrees) is still refused: a strip between parallel
 // lines needs end gaps g_0 <= h (l + 1 / l) and g_n >= l h, l = tan(theta
@@ -416,11 +550,37 @@ TEST(AcuteWedge, BandPointsThatNoBlendFits) {
     std::printf("band points at (%g, %g), %zu intervals: %.3f\n", in.v.x, in.v.y, in.ab.size() - 1,
                 w.min_angle_off_apex);
     EXPECT_EQ(check_wedge(in, w, false), "") << in.ab.size() - 1 << " intervals";
-    EXPECT_GE(w.min_angle_off_apex, 24.0) << in.ab.size() - 1 << " intervals";
+    EXPECT_GE(w.min_angle_off_apex, 30.5) << in.ab.size() - 1 << " intervals";
   }
 }
 
 // Both orientations of (v, A, B) give mirrored meshes of the same quality.
+// The cut of spike 3495's tip (29.36 degrees; a fresh property run, no
+// transform): the band put 8 intervals of 0.033 to 0.25 of AB on it, finer
+// towards A where the cells are smaller. The nested strips alone keep 18.5
+// degrees (one height for the 0.033 and the 0.25 intervals); the graded
+// wedge, its first strip tilted, 29.4. The points are the engine's.
+TEST(AcuteWedge, GradedWedgeTakesUnevenBandPoints) {
+  const WedgeInput in{{-21.830462670764671, -15.825405030141097},
+                      {{-22.029715337622171, -15.731082126618627},
+                       {-22.0234375, -15.723603687322127},
+                       {-22.021047348415205, -15.720756432485016},
+                       {-22.01765713749564, -15.716717862504362},
+                       {-22.012804764458838, -15.7109375},
+                       {-22.00339583504784, -15.69972916495216},
+                       {-21.986571693905649, -15.6796875},
+                       {-21.968585873546537, -15.658261991114847},
+                       {-21.957876764347191, -15.645504824095413}}};
+  const AcuteWedge nested = nested_strip_wedge(in.v, in.ab);
+  const AcuteWedge w = acute_vertex_wedge(in.v, in.ab);
+  std::printf("spike 3495's cut: nested strips %.3f, the wedge %.3f (%s)\n", nested.min_angle_off_apex,
+              w.min_angle_off_apex, w.graded ? "graded" : "nested");
+  EXPECT_EQ(check_wedge(in, w, false), "");
+  EXPECT_LT(nested.min_angle_off_apex, 20);
+  EXPECT_TRUE(w.graded);
+  EXPECT_GE(w.min_angle_off_apex, 29);
+}
+
 TEST(AcuteWedge, MirroredInputGivesSameQuality) {
   std::mt19937_64 rng(7);
   for (const double theta : {10.0, 45.0, 80.0}) {

@@ -191,6 +191,9 @@ TEST(GeneralCensus, EdgeDirectionsAcrossSizeChanges) {
       });
   print_table(rows);
   EXPECT_GE(total_meshed(rows), kSizeChangeFloor);
+  // The worst of these rows was 23.50 degrees (theta 30-45, a trapezoid's
+  // cut corner) before the graded wedges (acute_wedge.hpp); now 26.57.
+  for (const Row& row : rows) EXPECT_GE(row.worst_steiner, 26.5) << row.name;
 }
 
 TEST(GeneralCensus, VertexAngles) {
