@@ -214,6 +214,22 @@ std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y
 // (and the census, which the blends pass, does not see them).
 constexpr int kChainSamples = 64;
 
+// The near points of a strip's dynamic program (chain_strip,
+// tilted_strip), read back from its pointers: from[k][i] is t_k-1's sample
+// where t_k takes sample i, and the last near point has one sample.
+template <class Position, class NearPoint>
+void walk_back(const std::vector<std::vector<int>>& from, const Position& position,
+               std::vector<NearPoint>& near) {
+  const std::size_t n = from.size();
+  near.resize(n);
+  int i = 0;
+  for (std::size_t k = n - 1;; --k) {
+    near[k] = position(k, i);
+    if (k == 0) break;
+    i = from[k][static_cast<std::size_t>(i)];
+  }
+}
+
 StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& legs, double h) {
   const std::size_t n = far.size() - 1;
   const double y_near = y_far - h;
@@ -251,13 +267,7 @@ StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& 
   plan.cot = worst[0];
   if (plan.cot == kInfeasible) return plan;
   plan.h = h;
-  plan.near.resize(n);
-  int i = 0;
-  for (std::size_t k = n - 1;; --k) {
-    plan.near[k] = position(k, i);
-    if (k == 0) break;
-    i = from[k][static_cast<std::size_t>(i)];
-  }
+  walk_back(from, position, plan.near);
   return plan;
 }
 
@@ -580,13 +590,7 @@ TiltedPlan tilted_strip(const std::vector<Point>& far, double tl, double tr, dou
   }
   if (worst[0] == kInfeasible) return plan;
   plan.cot = worst[0];
-  plan.near.resize(n);
-  int i = 0;
-  for (std::size_t k = n - 1;; --k) {
-    plan.near[k] = position(k, i);
-    if (k == 0) break;
-    i = from[k][static_cast<std::size_t>(i)];
-  }
+  walk_back(from, position, plan.near);
   return plan;
 }
 
