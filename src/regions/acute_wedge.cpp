@@ -475,7 +475,8 @@ AcuteWedge nested_strips(const Point& v, const std::vector<Point>& ab) {
 // the long ones; its near points, once every triangle keeps the strip's
 // quality, are spread as evenly as the strip allows, and the nested strips
 // below it see an even far line (spike 3495: 30.0 degrees in the tilted
-// strip, 28.4 in all).
+// strip, 28.4 in all with nested strips below it, 29.75 with tilted ones
+// there too, kGradedLevels).
 
 // Largest cotangent of the triangle (a, b, c), which must be counter-
 // clockwise and non-obtuse with kMargin; kInfeasible otherwise (its
@@ -516,7 +517,7 @@ constexpr int kTiltTries = 12;
 // each deeper one on a coarser grid (kDeepSteps) with fewer tries
 // (kDeepTries). On the uneven census (AcuteWedgeCensus.UnevenSpacingFromSizeChanges,
 // 702 cases) one level leaves 20 wedges failed (the nested strips alone
-// 103), two 3, three none; the spike 3495 wedge 28.4 -> 29.4 degrees.
+// 103), two 3, three none; the spike 3495 wedge 28.4 -> 29.75 degrees.
 constexpr int kGradedLevels = 3;
 constexpr int kDeepTries = 2;
 constexpr int kDeepSteps = 8;
@@ -527,9 +528,9 @@ struct TiltedPlan {
   double cot = kInfeasible;
 };
 
-// The strip below AB (frame points far, horizontal, far[0] = pl on the left
-// leg, far.back() = pr on the right) whose near line runs straight from
-// tl pl to tr pr, its interior points chosen by dynamic programming along
+// The strip below AB (frame points far, horizontal, far[0] on the left leg,
+// far.back() on the right) whose near line runs straight from tl far[0] to
+// tr far.back(), its interior points chosen by dynamic programming along
 // the strip as in chain_strip. The near line's corners with the legs (those
 // of the next strip's end triangles, or of the apex triangle) are in the
 // score. Without a cap the plan maximizes the strip's smallest angle; with
@@ -594,9 +595,10 @@ TiltedPlan tilted_strip(const std::vector<Point>& far, double tl, double tr, dou
   return plan;
 }
 
-// A first strip with a tilted near line (the best kTiltTries of the leg
-// grid, evened within kEvenWithinDeg), then nested strips below it; the
-// best wedge of those.
+// A first strip with a tilted near line (the best `tries` of a grid of
+// steps x steps leg points, evened within kEvenWithinDeg), then nested
+// strips below it or, where those keep less than kGradedBelowDeg and
+// `levels` allows, another graded wedge; the best wedge of those.
 AcuteWedge graded_wedge(const Point& v, const std::vector<Point>& ab, int levels, int tries, int steps) {
   AcuteWedge best;
   best.exact_on_legs = false;
