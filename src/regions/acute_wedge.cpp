@@ -386,6 +386,19 @@ bool place_leg_points(const Point& v, const WedgeFrame& wf, double tl, double tr
   return on_left.exact && on_right.exact;
 }
 
+// One try at a strip: the near line's leg points at parameters tl and tr
+// (place_leg_points; near_world's interior points already set), the strip
+// below far_world, and its exact test. False if the strip is not nice, or
+// if exact leg points are wanted and these are not; legs_exact tells which.
+bool try_strip(const Point& v, const WedgeFrame& wf, const std::vector<Point>& far_world, double tl,
+               double tr, double shift, bool want_exact, std::vector<Point>& near_world,
+               std::vector<std::array<Point, 3>>& strip, bool& legs_exact) {
+  legs_exact = place_leg_points(v, wf, tl, tr, shift, near_world);
+  if (want_exact && !legs_exact) return false;
+  strip_triangles(far_world, near_world, strip);
+  return all_nice(strip);
+}
+
 void finish(const Point& v, AcuteWedge& out) {
   out.min_angle_off_apex = 180;
   for (const auto& t : out.triangles)
@@ -418,12 +431,9 @@ AcuteWedge nested_strips(const Point& v, const std::vector<Point>& ab) {
     const auto realize = [&](const StripPlan& plan, double shift, bool want_exact) {
       const double y_near = y_far - plan.h;
       near_world.assign(n, Point{});
-      legs_exact =
-          place_leg_points(v, wf, y_near / wf.left_height, y_near / wf.right_height, shift, near_world);
-      if (want_exact && !legs_exact) return false;
       for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = frame.to_world(plan.near[k], y_near);
-      strip_triangles(far_world, near_world, strip);
-      return all_nice(strip);
+      return try_strip(v, wf, far_world, y_near / wf.left_height, y_near / wf.right_height, shift, want_exact,
+                       near_world, strip, legs_exact);
     };
     // The first plan of the list that passes, exact leg points first (a
     // point off the input segment is a defect the checker has to tolerate),
@@ -633,19 +643,16 @@ AcuteWedge graded_wedge(const Point& v, const std::vector<Point>& ab, int levels
     // A wedge is no better than its first strip: sorted, no later plan beats the best.
     if (std::atan(1 / plan.cot) * (180 / std::numbers::pi) <= best.min_angle_off_apex) break;
     for (std::size_t k = 1; k + 1 < n; ++k) near_world[k] = wf.frame.to_world(plan.near[k].x, plan.near[k].y);
-    bool passed = false, legs_exact = false;
-    // Exact leg points first, as nested_strips.
-    for (const bool want_exact : {true, false}) {
-      for (const double shift : kLegShifts) {
-        legs_exact = place_leg_points(v, wf, plan.tl, plan.tr, shift, near_world);
-        if (want_exact && !legs_exact) continue;
-        strip_triangles(wf.far_world, near_world, strip);
-        if ((passed = all_nice(strip))) break;
-        if (!want_exact) break;
-      }
-      if (passed) break;
-    }
-    if (!passed) continue;
+    // Exact leg points first, then rounded ones, as nested_strips.
+    bool legs_exact = false;
+    const auto realize = [&](double shift, bool want_exact) {
+      return try_strip(v, wf, wf.far_world, plan.tl, plan.tr, shift, want_exact, near_world, strip,
+                       legs_exact);
+    };
+    if (std::none_of(std::begin(kLegShifts), std::end(kLegShifts),
+                     [&](double shift) { return realize(shift, true); }) &&
+        !realize(kLegShifts[0], false))
+      continue;
     ++tried;
     AcuteWedge rest = nested_strips(v, near_world);
     if (levels > 1 && rest.min_angle_off_apex < kGradedBelowDeg) {
