@@ -531,6 +531,32 @@ constexpr int kTiltTries = 12;
 constexpr int kGradedLevels = 3;
 constexpr int kDeepTries = 2;
 constexpr int kDeepSteps = 8;
+// The search's work bound. Each try runs the nested strips below its
+// tilted strip (O(n^3) for n intervals: n strips, each choosing among
+// O(n) candidate lines scored in O(n)), and each tilted strip's dynamic
+// program costs n times the samples squared, so with the sizes above a
+// wedge of 31 intervals took 1.7 s and one of 33 took 7.4 s (5-vertex
+// domains the engine fuzzer found, fuzz/fuzz_mesh_engine.cpp). Up to
+// kBoundedFrom intervals nothing changes (every case of the wedge censuses
+// has at most 10); beyond, the samples per interval and the first strip's
+// tries shrink as 1 / n (to at least kMinTiltSamples and kMinTiltTries),
+// and beyond kTwoLevelsFrom intervals the tilted strips stop at two levels:
+// the two graded searches then take 0.08 and 0.7 s (the whole runs 2.5 ->
+// 0.14 s and 7.9 -> 1.2 s), their wedges 23.50 degrees (23.38 before; the
+// nested strips 18.61) and 12.69 (the same; the domain is refused). The
+// 37 CGAL-table files, the censuses and the long run of 10,003 give the
+// same meshes and tables as before.
+constexpr std::size_t kBoundedFrom = 10;
+constexpr int kTiltSampleBudget = 400;  // samples x intervals
+constexpr int kMinTiltSamples = 8;
+constexpr int kTiltTryBudget = 120;  // tries x intervals
+constexpr int kMinTiltTries = 2;
+constexpr std::size_t kTwoLevelsFrom = 20;
+
+int tilt_samples(std::size_t intervals) {
+  if (intervals <= kBoundedFrom) return kTiltSamples;
+  return std::max(kMinTiltSamples, kTiltSampleBudget / static_cast<int>(intervals));
+}
 
 struct TiltedPlan {
   std::vector<Point> near;  // frame coordinates; near[0] on the left leg, near.back() on the right
@@ -555,13 +581,14 @@ TiltedPlan tilted_strip(const std::vector<Point>& far, double tl, double tr, dou
   const Point origin{0, 0};
   const Point t0{tl * far[0].x, tl * far[0].y}, t1{tr * far[n].x, tr * far[n].y};
   const double ends = std::max(corner_cot(t0, origin, t1), corner_cot(t1, t0, origin));
+  const int per_interval = tilt_samples(n);
   const auto position = [&](std::size_t k, int i) -> Point {
     if (k == 0) return t0;
     if (k == n - 1) return t1;
-    const double x = far[k].x + (far[k + 1].x - far[k].x) * (i + 0.5) / kTiltSamples;
+    const double x = far[k].x + (far[k + 1].x - far[k].x) * (i + 0.5) / per_interval;
     return {x, t0.y + (x - t0.x) / (t1.x - t0.x) * (t1.y - t0.y)};
   };
-  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : kTiltSamples; };
+  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : per_interval; };
   const bool even = cap != kInfeasible;
   const double mean = std::hypot(t1.x - t0.x, t1.y - t0.y) / static_cast<double>(n - 1);
   // worst[i]: the worst cotangent left of t_k at its i-th position on the
@@ -678,7 +705,11 @@ AcuteWedge nested_strip_wedge(const Point& v, const std::vector<Point>& ab) { re
 AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
   AcuteWedge nested = nested_strips(v, ab);
   if (nested.min_angle_off_apex >= kGradedBelowDeg) return nested;
-  AcuteWedge graded = graded_wedge(v, ab, kGradedLevels, kTiltTries, kTiltSteps);
+  const std::size_t n = ab.size() - 1;
+  const int levels = n > kTwoLevelsFrom ? 2 : kGradedLevels;
+  const int tries =
+      n <= kBoundedFrom ? kTiltTries : std::max(kMinTiltTries, kTiltTryBudget / static_cast<int>(n));
+  AcuteWedge graded = graded_wedge(v, ab, levels, tries, kTiltSteps);
   return graded.min_angle_off_apex > nested.min_angle_off_apex ? graded : nested;
 }
 
