@@ -213,6 +213,21 @@ std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y
 // blended ones, so a wedge that the blends could mesh is meshed as before
 // (and the census, which the blends pass, does not see them).
 constexpr int kChainSamples = 64;
+// Wedges and strips of more than kBoundedFrom intervals get smaller
+// searches (here and in the graded wedges below), so that their work does
+// not grow as n^3: a chain strip of k intervals costs k times the samples
+// squared per height, and the nested strips take up to n strips of
+// n, n - 1, ... intervals (each with chain plans where the blends fail).
+// Every case of the wedge censuses has at most 10 intervals, and so does
+// every wedge of the 37 CGAL-table files but two (15 and 22 intervals).
+// Beyond, a chain strip takes kChainSampleBudget / k samples per interval
+// (at least kMinChainSamples): on a 5-vertex domain the engine fuzzer
+// found (fuzz/, a wedge of 55 intervals) the chain plans took 3.3 s of
+// the graded search's 3.4; the whole run 2.1 -> 0.57 s with the bound (the
+// wedge 21.06 -> 21.04 degrees).
+constexpr std::size_t kBoundedFrom = 10;
+constexpr int kChainSampleBudget = 640;  // samples x intervals
+constexpr int kMinChainSamples = 16;
 
 // The near points of a strip's dynamic program (chain_strip,
 // tilted_strip), read back from its pointers: from[k][i] is t_k-1's sample
@@ -232,13 +247,16 @@ void walk_back(const std::vector<std::vector<int>>& from, const Position& positi
 
 StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& legs, double h) {
   const std::size_t n = far.size() - 1;
+  const int per_interval = n <= kBoundedFrom
+                               ? kChainSamples
+                               : std::max(kMinChainSamples, kChainSampleBudget / static_cast<int>(n));
   const double y_near = y_far - h;
   const auto position = [&](std::size_t k, int i) {
     if (k == 0) return -y_near * legs.left;
     if (k == n - 1) return y_near * legs.right;
-    return far[k] + (far[k + 1] - far[k]) * (i + 0.5) / kChainSamples;
+    return far[k] + (far[k + 1] - far[k]) * (i + 0.5) / per_interval;
   };
-  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : kChainSamples; };
+  const auto samples = [&](std::size_t k) { return k == 0 || k == n - 1 ? 1 : per_interval; };
   // worst[i]: the best worst cotangent of the triangles left of t_k at its
   // i-th position (those over [f_j, f_j+1] for j <= k and under f_j for
   // j <= k); from[k][i]: t_k-1's position there.
@@ -537,8 +555,8 @@ constexpr int kDeepSteps = 8;
 // program costs n times the samples squared, so with the sizes above a
 // wedge of 31 intervals took 1.7 s and one of 33 took 7.4 s (5-vertex
 // domains the engine fuzzer found, fuzz/fuzz_mesh_engine.cpp). Up to
-// kBoundedFrom intervals nothing changes (every case of the wedge censuses
-// has at most 10); beyond, the samples per interval and the first strip's
+// kBoundedFrom intervals nothing changes (see kChainSamples); beyond, the
+// samples per interval and the first strip's
 // tries shrink as 1 / n (to at least kMinTiltSamples and kMinTiltTries),
 // and beyond kTwoLevelsFrom intervals the tilted strips stop at two levels:
 // the two graded searches then take 0.08 and 0.7 s (the whole runs 2.5 ->
@@ -546,7 +564,6 @@ constexpr int kDeepSteps = 8;
 // nested strips 18.61) and 12.69 (the same; the domain is refused). The
 // 37 CGAL-table files, the censuses and the long run of 10,003 give the
 // same meshes and tables as before.
-constexpr std::size_t kBoundedFrom = 10;
 constexpr int kTiltSampleBudget = 400;  // samples x intervals
 constexpr int kMinTiltSamples = 8;
 constexpr int kTiltTryBudget = 120;  // tries x intervals
