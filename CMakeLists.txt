@@ -12,6 +12,7 @@ option(NICEMESH_BUILD_TESTS "Build the test suite" ON)
 option(NICEMESH_BUILD_BENCH "Build the benchmarks" ON)
 option(NICEMESH_WITH_CGAL "Build the CGAL comparison benchmark (needs libcgal-dev)" OFF)
 set(NICEMESH_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined")
+option(NICEMESH_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; see tools/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 
@@ -32,6 +33,15 @@ if(NICEMESH_SANITIZE)
   endif()
   add_compile_options(-fsanitize=${NICEMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${NICEMESH_SANITIZE})
+endif()
+
+if(NICEMESH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NICEMESH_BUILD_FUZZERS needs clang (libFuzzer), e.g. CXX=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every object, the library's included; the
+  # fuzz targets link the fuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -99,4 +109,8 @@ endif()
 
 if(NICEMESH_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+
+if(NICEMESH_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

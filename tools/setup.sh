@@ -13,7 +13,8 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 
 # Keep this list identical to the one in .ci/run.
-packages=(build-essential cmake pkg-config libgmp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev gmsh)
+packages=(build-essential cmake pkg-config libgmp-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev gmsh
+  clang-14 libclang-rt-14-dev)
 
 if [[ "${NICEMESH_SKIP_APT:-0}" != 1 ]]; then
   if [[ $(id -u) -eq 0 ]]; then
