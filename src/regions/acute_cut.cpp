@@ -41,6 +41,21 @@ constexpr double kClearShare = 0.45;
 constexpr double kWideWedgeFromDeg = 60.0;
 constexpr double kWideLegShare = 0.2;
 
+// The leg points A and B move to exactly representable points on their
+// edges (a dyadic parameter) by at most this fraction of their distance
+// from v: |vA| = |vB| to 0.1 %. A thin wedge needs less: v A B is
+// non-obtuse only while |vA| / |vB| stays below 1 / cos(theta) (a mismatch
+// d of the legs tilts AB by about d / theta radians against base angles of
+// 90 - theta / 2), so each leg may take at most an eighth of that margin,
+// which is the smaller bound below about 7 degrees. A 1.07-degree vertex at
+// integer coordinates (the engine fuzzer's (0, 255) (4, 40) (65, 40) (189,
+// 8) (40, 3) (0, 0)) had its exact leg points 0.0246 apart in length on
+// legs of 64.5 (0.038 %, within 0.1 %): v A B obtuse at B by 0.6 degrees,
+// and no wedge. With the bound the leg points are rounded instead (on or
+// outside the legs, below), as at most coordinates.
+constexpr double kLegShift = 1e-3;
+constexpr double kPi = 3.14159265358979323846;
+
 double length(const Point& p, const Point& q) { return std::hypot(q.x - p.x, q.y - p.y); }
 
 // A directed edge by the bit patterns of its ends.
@@ -200,15 +215,18 @@ std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_de
     const double len_in = length(p, prev), len_out = length(p, next);
     const double share = theta >= kWideWedgeFromDeg ? kWideLegShare : kLegShare;
     const double s = std::min({share * len_in, share * len_out, kClearShare * std::sqrt(clear2)});
-    // Exactly on the edges where the coordinates allow (a dyadic parameter
-    // within 0.1 % of the wanted one keeps |vA| = |vB| to 0.1 %).
+    // Exactly on the edges where the coordinates allow: a dyadic parameter
+    // within a fraction kLegShift of the wanted one, or, for thin wedges,
+    // of an eighth of the margin that keeps v A B non-obtuse, whichever is
+    // smaller (kLegShift).
+    const double max_shift = std::min(kLegShift, (1 / std::cos(theta * (kPi / 180)) - 1) / 8);
     const double t_in = s / len_in, t_out = s / len_out;
     AcuteCut cut;
     cut.vertex = v;
     cut.v = p;
     cut.theta_deg = theta;
-    cut.a = geometry::point_on_segment(p, prev, t_in, 1e-3 * t_in).p;
-    cut.b = geometry::point_on_segment(p, next, t_out, 1e-3 * t_out).p;
+    cut.a = geometry::point_on_segment(p, prev, t_in, max_shift * t_in).p;
+    cut.b = geometry::point_on_segment(p, next, t_out, max_shift * t_out).p;
     // A rounded A or B goes on or just outside its edge (the domain is on
     // the left of every ring edge), so that the angle at v is not below the
     // input angle (geometry::round_to_side).

@@ -88,6 +88,37 @@ TEST(AcuteCut, LegsAreIsoscelesOnTheEdgesAndWithinTheirShares) {
   EXPECT_GE(la, 0.3 * edge * (1 - 1e-3));
 }
 
+// The engine fuzzer's hexagon (fuzz/, session 24) with a 1.07-degree tip
+// at (0, 255) on integer coordinates: with leg points moved by up to 0.1 %
+// to exact points on the edges, |vA| and |vB| were 64.522 and 64.497 and
+// v A B was obtuse at B (90.6 degrees), so no wedge could mesh it and the
+// domain was refused. A thin wedge's legs now agree to an eighth of the
+// margin 1 / cos(theta) - 1 each (acute_cut.cpp, kLegShift).
+TEST(AcuteCut, ThinWedgeAtIntegerCoordinatesKeepsTheCutNonObtuse) {
+  const Domain d = Domain::from_rings({{{0, 255}, {4, 40}, {65, 40}, {189, 8}, {40, 3}, {0, 0}}});
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary b(vd);
+  const auto cuts = plan_acute_cuts(b, 63.0);
+  const auto tip = std::find_if(cuts.begin(), cuts.end(), [](const AcuteCut& c) {
+    return c.v == Point{0, 255};
+  });
+  ASSERT_NE(tip, cuts.end());
+  EXPECT_NEAR(tip->theta_deg, 1.0658, 1e-4);
+  // Non-obtuse at A and B, exactly (the apex angle is theta).
+  EXPECT_GT(geometry::dot_sign(tip->a, tip->v, tip->b), 0);
+  EXPECT_GT(geometry::dot_sign(tip->b, tip->a, tip->v), 0);
+  const double la = std::hypot(tip->a.x - tip->v.x, tip->a.y - tip->v.y);
+  const double lb = std::hypot(tip->b.x - tip->v.x, tip->b.y - tip->v.y);
+  const double margin = 1 / std::cos(tip->theta_deg * std::numbers::pi / 180) - 1;
+  EXPECT_LT(std::fabs(la / lb - 1), margin / 3);
+  // And the domain meshes with the guarantees (it was refused).
+  const Result r = nicemesh::mesh(d);
+  testsupport::MeshBounds bounds;
+  bounds.min_angle = tip->theta_deg - 1e-7;  // the input angle, kept whole
+  EXPECT_EQ(testsupport::mesh_problems(d, r, bounds), "");
+  EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
+}
+
 TEST(AcuteCut, WideWedgesTakeShorterLegs) {
   // The general census's 2:1 trapezoid of theta 28.5 (offset 0.37): its
   // corner at (8, h1) is 61.5 degrees, a wide wedge, so its legs are 0.2 of
