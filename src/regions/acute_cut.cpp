@@ -51,8 +51,9 @@ constexpr double kWideLegShare = 0.2;
 // integer coordinates (the engine fuzzer's (0, 255) (4, 40) (65, 40) (189,
 // 8) (40, 3) (0, 0)) had its exact leg points 0.0246 apart in length on
 // legs of 64.5 (0.038 %, within 0.1 %): v A B obtuse at B by 0.6 degrees,
-// and no wedge. With the bound the leg points are rounded instead (on or
-// outside the legs, below), as at most coordinates.
+// and no wedge. With the bound the exact search takes a finer dyadic
+// parameter, or, where none is near enough, the point is rounded on or
+// outside its edge (below), as at most coordinates.
 constexpr double kLegShift = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
 

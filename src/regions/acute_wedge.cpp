@@ -556,14 +556,14 @@ constexpr int kDeepSteps = 8;
 // wedge of 31 intervals took 1.7 s and one of 33 took 7.4 s (5-vertex
 // domains the engine fuzzer found, fuzz/fuzz_mesh_engine.cpp). Up to
 // kBoundedFrom intervals nothing changes (see kChainSamples); beyond, the
-// samples per interval and the first strip's
-// tries shrink as 1 / n (to at least kMinTiltSamples and kMinTiltTries),
-// and beyond kTwoLevelsFrom intervals the tilted strips stop at two levels:
-// the two graded searches then take 0.08 and 0.7 s (the whole runs 2.5 ->
-// 0.14 s and 7.9 -> 1.2 s), their wedges 23.50 degrees (23.38 before; the
-// nested strips 18.61) and 12.69 (the same; the domain is refused). The
-// 37 CGAL-table files, the censuses and the long run of 10,003 give the
-// same meshes and tables as before.
+// samples per interval and the first strip's tries shrink as 1 / n (to at
+// least kMinTiltSamples and kMinTiltTries), and beyond kTwoLevelsFrom
+// intervals the tilted strips stop at two levels: the two graded searches
+// then took 0.08 and 0.7 s (the whole runs 2.5 -> 0.14 s and 7.9 -> 1.2
+// s), their wedges 23.50 degrees (23.38 before; the nested strips 18.61)
+// and 12.69 (the same; that domain is refused either way). The censuses
+// print the same tables, the 37 CGAL-table files give the same counts and
+// smallest angles, the long run of 10,003 the same outcome.
 constexpr int kTiltSampleBudget = 400;  // samples x intervals
 constexpr int kMinTiltSamples = 8;
 constexpr int kTiltTryBudget = 120;  // tries x intervals
