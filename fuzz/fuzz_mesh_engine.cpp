@@ -17,18 +17,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nicemesh/nicemesh.hpp>
+#include <numbers>
 #include <vector>
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kC = 20.0;                 // README, G3
 constexpr double kRoundingDeg = 1e-7;       // G3's rounding allowance
 constexpr std::size_t kMaxTriangles = 2e6;  // a fuzz input is small; more is a size bug
 
 double corner_deg(const nicemesh::Point& o, const nicemesh::Point& p, const nicemesh::Point& q) {
   const double ux = p.x - o.x, uy = p.y - o.y, vx = q.x - o.x, vy = q.y - o.y;
-  return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / kPi;
+  return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / std::numbers::pi;
 }
 
 // NICEMESH_FUZZ_VERBOSE=1 prints each input's outcome (to replay a corpus).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 #include <string>
 #include <utility>
@@ -55,7 +56,6 @@ constexpr double kWideLegShare = 0.2;
 // parameter, or, where none is near enough, the point is rounded on or
 // outside its edge (below), as at most coordinates.
 constexpr double kLegShift = 1e-3;
-constexpr double kPi = 3.14159265358979323846;
 
 double length(const Point& p, const Point& q) { return std::hypot(q.x - p.x, q.y - p.y); }
 
@@ -220,7 +220,7 @@ std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_de
     // within a fraction kLegShift of the wanted one, or, for thin wedges,
     // of an eighth of the margin that keeps v A B non-obtuse, whichever is
     // smaller (kLegShift).
-    const double max_shift = std::min(kLegShift, (1 / std::cos(theta * (kPi / 180)) - 1) / 8);
+    const double max_shift = std::min(kLegShift, (1 / std::cos(theta * (std::numbers::pi / 180)) - 1) / 8);
     const double t_in = s / len_in, t_out = s / len_out;
     AcuteCut cut;
     cut.vertex = v;

@@ -229,6 +229,14 @@ constexpr std::size_t kBoundedFrom = 10;
 constexpr int kChainSampleBudget = 640;  // samples x intervals
 constexpr int kMinChainSamples = 16;
 
+// A search size for n intervals: `full` up to kBoundedFrom, beyond it
+// budget / n, but at least `minimum` (the chain and tilted strips'
+// samples, the graded wedge's tries).
+int bounded_size(std::size_t n, int full, int budget, int minimum) {
+  if (n <= kBoundedFrom) return full;
+  return std::max(minimum, budget / static_cast<int>(n));
+}
+
 // The near points of a strip's dynamic program (chain_strip,
 // tilted_strip), read back from its pointers: from[k][i] is t_k-1's sample
 // where t_k takes sample i, and the last near point has one sample.
@@ -247,9 +255,7 @@ void walk_back(const std::vector<std::vector<int>>& from, const Position& positi
 
 StripPlan chain_strip(const std::vector<double>& far, double y_far, const Legs& legs, double h) {
   const std::size_t n = far.size() - 1;
-  const int per_interval = n <= kBoundedFrom
-                               ? kChainSamples
-                               : std::max(kMinChainSamples, kChainSampleBudget / static_cast<int>(n));
+  const int per_interval = bounded_size(n, kChainSamples, kChainSampleBudget, kMinChainSamples);
   const double y_near = y_far - h;
   const auto position = [&](std::size_t k, int i) {
     if (k == 0) return -y_near * legs.left;
@@ -570,11 +576,6 @@ constexpr int kTiltTryBudget = 120;  // tries x intervals
 constexpr int kMinTiltTries = 2;
 constexpr std::size_t kTwoLevelsFrom = 20;
 
-int tilt_samples(std::size_t intervals) {
-  if (intervals <= kBoundedFrom) return kTiltSamples;
-  return std::max(kMinTiltSamples, kTiltSampleBudget / static_cast<int>(intervals));
-}
-
 struct TiltedPlan {
   std::vector<Point> near;  // frame coordinates; near[0] on the left leg, near.back() on the right
   double tl = 0, tr = 0;    // the leg points' parameters along v -> A and v -> B (frame: left and right ends)
@@ -598,7 +599,7 @@ TiltedPlan tilted_strip(const std::vector<Point>& far, double tl, double tr, dou
   const Point origin{0, 0};
   const Point t0{tl * far[0].x, tl * far[0].y}, t1{tr * far[n].x, tr * far[n].y};
   const double ends = std::max(corner_cot(t0, origin, t1), corner_cot(t1, t0, origin));
-  const int per_interval = tilt_samples(n);
+  const int per_interval = bounded_size(n, kTiltSamples, kTiltSampleBudget, kMinTiltSamples);
   const auto position = [&](std::size_t k, int i) -> Point {
     if (k == 0) return t0;
     if (k == n - 1) return t1;
@@ -724,8 +725,7 @@ AcuteWedge acute_vertex_wedge(const Point& v, const std::vector<Point>& ab) {
   if (nested.min_angle_off_apex >= kGradedBelowDeg) return nested;
   const std::size_t n = ab.size() - 1;
   const int levels = n > kTwoLevelsFrom ? 2 : kGradedLevels;
-  const int tries =
-      n <= kBoundedFrom ? kTiltTries : std::max(kMinTiltTries, kTiltTryBudget / static_cast<int>(n));
+  const int tries = bounded_size(n, kTiltTries, kTiltTryBudget, kMinTiltTries);
   AcuteWedge graded = graded_wedge(v, ab, levels, tries, kTiltSteps);
   return graded.min_angle_off_apex > nested.min_angle_off_apex ? graded : nested;
 }
