@@ -3,6 +3,7 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -124,7 +125,10 @@ Result mesh(const Domain& domain, const Options& options) {
   tree.refine();
   clock.lap("quadtree");
 
-  const regions::Classification cls = regions::classify(tree, regions::ClassifyOptions{});
+  regions::ClassifyOptions classify_options;
+  classify_options.cut_segments = reduced.cut_segment;
+  std::sort(classify_options.cut_segments.begin(), classify_options.cut_segments.end());
+  const regions::Classification cls = regions::classify(tree, classify_options);
   clock.lap("regions");
 
   std::vector<regions::BandResult> bands;

@@ -73,8 +73,13 @@ class FeatureTree {
   CentreStatus centre_status(std::uint32_t cell);
   // Distance from the closed cell to the boundary, capped at reach * g.
   double distance_to_boundary(std::uint32_t cell) const;
-  // Leaf containing p (the lower-left one when p is on cell sides).
+  // Leaf containing p (the upper-right one when p is on cell sides).
   std::uint32_t leaf_containing(const Point& p) const;
+  // The leaves the segment [a, b] passes through, in order from a to b
+  // (floating point: a walk from leaf to leaf that steps 1e-6 of a leaf's
+  // side past each exit point, so a leaf that the segment only grazes
+  // within that step may be left out).
+  std::vector<std::uint32_t> leaves_along(const Point& a, const Point& b) const;
 
   // Inside/outside of an arbitrary point, using the given cell's lists (p
   // must lie in that cell); exact side test against the nearest feature.

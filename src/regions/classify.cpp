@@ -195,6 +195,7 @@ class Classifier {
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
   void demote_crawl_ends();
+  std::vector<std::uint32_t> uneven_cut_base_leaves() const;
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
   std::vector<std::uint32_t> island_mouth(const std::vector<StairEdge>& edges,
                                           const std::vector<std::vector<std::uint32_t>>& loops,
@@ -702,6 +703,52 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
   return mouth;
 }
 
+// The acute wedge (acute_wedge.hpp) meshes the cut v A B on the points the
+// band puts on A B, with strips parallel to A B: one strip height fits
+// intervals of a length ratio up to about 8 (4 on wedges above 45
+// degrees, AcuteWedgeCensus.UnevenSpacingFromSizeChanges), its graded
+// wedges somewhat more. Where the crawl of tooth generations lines one
+// leg's edge with small cells and the other leg's cells are coarse, the 2:1
+// balance grades the leaves along A B from one size to the other: the
+// three small domains of the engine fuzzer's corpus that were refused
+// (classify_test.cpp) had leaf size ratios of 8 to 32 along a cut, one of
+// them 23 intervals of 0.027 to 1.28 on a cut of 6.8 (ratio 47; its wedge
+// kept 8.5 degrees, no graded wedge more than 8.8 even without the work
+// bound). So the leaves A B crosses are split while they are more than
+// cut_base_size_ratio (2) times the smallest of them: on that cut 104
+// intervals of ratio 4.5, the wedge 27.4 degrees. All three mesh (27.4,
+// 22.8 and 29.0 degrees; 19,391 -> 30,850, 14,717 -> 16,649 and 89,569 ->
+// 94,463 triangles), so does a quadrilateral at offset 1e6 that a later
+// fuzz run found (18.8 degrees before, 27.3); 7 of the corpus's 156 other
+// meshes change (3 % to 39 % more triangles; five smallest angles fall,
+// 30.35 -> 27.93 three times, 24.5 and 24.8 -> 23.8, two rise, 20.44 ->
+// 30.45 and 23.50 -> 31.26). The censuses, the 37
+// CGAL-table files (counts and smallest angles), the long run of 10,003
+// (none refused) and the fresh one (the same 7 refused) do not change.
+// Evenly spaced, the nested strips keep 50 degrees on that cut from 30 to
+// 200 intervals, but make m^2 triangles for m intervals (40,000 in 0.7 s at
+// 200), hence cut_base_max_cells (256): a fuzzed 58.8-degree corner whose
+// cut is 516 of its smallest leaves long is left as it was (refused, 143
+// intervals; evened, it has 377 leaves on A B and 19.1 degrees beside B).
+std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
+  std::vector<std::uint32_t> out;
+  if (opt_.cut_segments.empty()) return out;
+  const auto& bd = ft_.boundary();
+  for (std::uint32_t e = 0; e < bd.edges.size(); ++e) {
+    if (!std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), bd.edges[e].segment))
+      continue;
+    const Point& a = bd.vertices[bd.edges[e].a];
+    const Point& b = bd.vertices[bd.edges[e].b];
+    const std::vector<std::uint32_t> along = ft_.leaves_along(a, b);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::uint32_t c : along) smallest = std::min(smallest, qt_.size(qt_.cells()[c].key));
+    if (std::hypot(b.x - a.x, b.y - a.y) > opt_.cut_base_max_cells * smallest) continue;
+    for (std::uint32_t c : along)
+      if (qt_.size(qt_.cells()[c].key) > opt_.cut_base_size_ratio * smallest) out.push_back(c);
+  }
+  return out;
+}
+
 bool Classifier::tooth_candidate(std::uint32_t c) {
   return cached(tooth_candidate_, c, [&] {
     const auto& bd = ft_.boundary();
@@ -865,6 +912,8 @@ Classification Classifier::run() {
         continue;
       }
     }
+    // The acute wedges need about evenly spaced points on their cuts.
+    if (split_all(uneven_cut_base_leaves())) continue;
     // Beside a reflex or straight vertex, the vertex region takes the side
     // midpoints of the staircase cells (rect_band.hpp; without them its
     // worst angle drops from 26.4 to 20 degrees in the census): interior

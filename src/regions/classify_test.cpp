@@ -1,0 +1,102 @@
+// The classifier's rule for the cuts of acute vertices (classify.cpp,
+// Classifier::uneven_cut_base_leaves): the leaves a cut A B crosses stay
+// within a size ratio of 2, so that the acute wedge gets about evenly
+// spaced band points on A B. The domains are the three that the engine
+// fuzzer found refused (fuzz/corpus/mesh_engine: 334bbb57..., 56bfdb85...
+// and wedge_33_intervals, duplicate vertices dropped).
+#include "regions/classify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "domain/boundary.hpp"
+#include "domain/valid_domain.hpp"
+#include "regions/acute_cut.hpp"
+#include "support/mesh_verdict.hpp"
+
+namespace nicemesh::regions {
+namespace {
+
+const std::vector<Domain>& fuzzed_domains() {
+  static const std::vector<Domain> domains = {
+      // 23 intervals of 0.027 to 1.28 on the cut of its 21.8-degree vertex
+      // (0.1, 0.1): the crawl from the thin part at (40.1, 40.1) lines
+      // the leg along y = x with small cells; the wedge kept 8.5 degrees.
+      Domain::from_rings({{{0.1, 0.1}, {40.1, 40.1}, {39.1, 35.1}, {65.1, 136.1}, {40.1, 100.1}}}),
+      // A 32.4-degree vertex at (250, 0) beside the crawl from the
+      // vertex (125, 1), half a unit above the opposite edge (11.8 degrees).
+      Domain::from_rings({{{125, 1}, {0, 120}, {0, 1}, {250, 0}, {100, 96}}}),
+      // A 23.5-degree vertex at (100.1, 0.1) and a 0.08-degree spike at
+      // (65.1, 41.1); 33 intervals on the cut (14.3 degrees).
+      Domain::from_rings({{{3.1, 0.1}, {3.1, 40.1}, {65.1, 41.1}, {8.1, 40.1}, {100.1, 0.1}}}),
+  };
+  return domains;
+}
+
+// The largest ratio of leaf sizes along any cut A B after classification,
+// with or without the rule (ClassifyOptions::cut_segments).
+double worst_cut_base_ratio(const Domain& d, bool with_rule) {
+  const detail::ValidDomain vd = detail::validate(d);
+  const detail::Boundary input(vd);
+  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 63.0);
+  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
+  const detail::Boundary boundary(reduced.domain);
+  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
+  tree.refine();
+  ClassifyOptions options;
+  if (with_rule) {
+    options.cut_segments = reduced.cut_segment;
+    std::sort(options.cut_segments.begin(), options.cut_segments.end());
+  }
+  classify(tree, options);
+  double worst = 0;
+  for (const std::uint32_t s : reduced.cut_segment) {
+    const auto e = std::find_if(boundary.edges.begin(), boundary.edges.end(),
+                                [&](const detail::RingEdge& edge) { return edge.segment == s; });
+    EXPECT_NE(e, boundary.edges.end());
+    if (e == boundary.edges.end()) continue;
+    double lo = 1e300, hi = 0;
+    for (const std::uint32_t c : tree.leaves_along(boundary.vertices[e->a], boundary.vertices[e->b])) {
+      const double g = tree.quadtree().size(tree.quadtree().cells()[c].key);
+      lo = std::min(lo, g);
+      hi = std::max(hi, g);
+    }
+    worst = std::max(worst, hi / lo);
+  }
+  return worst;
+}
+
+TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
+  for (const Domain& d : fuzzed_domains()) {
+    // Without the rule the crawl's small cells meet coarse ones on A B.
+    const double without = worst_cut_base_ratio(d, false), with = worst_cut_base_ratio(d, true);
+    std::printf("leaf size ratio along the cuts: %g without the rule, %g with it\n", without, with);
+    EXPECT_GE(without, 8.0);
+    EXPECT_LE(with, 2.0);
+  }
+}
+
+TEST(Classify, CutsBesideACrawlMesh) {
+  for (const Domain& d : fuzzed_domains()) {
+    const Result r = nicemesh::mesh(d);
+    // G3: the smallest input angle stays whole (less rounding), every
+    // Steiner angle >= 20.
+    const detail::ValidDomain vd = detail::validate(d);
+    const detail::Boundary input(vd);
+    double smallest_input = 180;
+    for (std::uint32_t v = 0; v < input.vertices.size(); ++v)
+      smallest_input = std::min(smallest_input, input.interior_angle_deg(v));
+    testsupport::MeshBounds bounds;
+    bounds.min_angle = std::min(20.0, smallest_input) - 1e-7;
+    EXPECT_EQ(testsupport::mesh_problems(d, r, bounds), "");
+    EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
+  }
+}
+
+}  // namespace
+}  // namespace nicemesh::regions
