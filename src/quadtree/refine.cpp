@@ -345,18 +345,24 @@ std::uint32_t FeatureTree::leaf_containing(const Point& p) const {
   return c;
 }
 
-std::vector<std::uint32_t> FeatureTree::leaves_along(const Point& a, const Point& b) const {
+std::vector<std::uint32_t> FeatureTree::leaves_along(const Point& a, const Point& b,
+                                                     std::size_t max_leaves) const {
   std::vector<std::uint32_t> out;
   const double dx = b.x - a.x, dy = b.y - a.y, len = std::hypot(dx, dy);
+  if (max_leaves == 0) return out;
   if (!(len > 0)) return {leaf_containing(a)};
   for (double t = 0;;) {
     const Point p = t >= 1 ? b : Point{a.x + t * dx, a.y + t * dy};
     const std::uint32_t c = leaf_containing(p);
-    if (out.empty() || out.back() != c) out.push_back(c);
+    if (out.empty() || out.back() != c) {
+      if (out.size() == max_leaves) break;
+      out.push_back(c);
+    }
     if (t >= 1) break;
     // Where the segment leaves c, then a little beyond (leaf_containing
     // takes the upper-right leaf on a side, the one just left when the
-    // segment runs down or to the left).
+    // segment runs down or to the left); at least one ulp further, so the
+    // walk ends however small the leaves are against the segment.
     const CellKey k = tree.cells()[c].key;
     const Point lo = tree.lower_left(k);
     const double g = tree.size(k);
@@ -365,7 +371,8 @@ std::vector<std::uint32_t> FeatureTree::leaves_along(const Point& a, const Point
     if (dx < 0) exit = std::min(exit, (lo.x - a.x) / dx);
     if (dy > 0) exit = std::min(exit, (lo.y + g - a.y) / dy);
     if (dy < 0) exit = std::min(exit, (lo.y - a.y) / dy);
-    t = std::min(1.0, std::max(exit, t) + 1e-6 * g / len);
+    const double next = std::max(exit, t) + 1e-6 * g / len;
+    t = std::min(1.0, next > t ? next : std::nextafter(t, 2.0));
   }
   return out;
 }

@@ -78,8 +78,9 @@ class FeatureTree {
   // The leaves the segment [a, b] passes through, in order from a to b
   // (floating point: a walk from leaf to leaf that steps 1e-6 of a leaf's
   // side past each exit point, so a leaf that the segment only grazes
-  // within that step may be left out).
-  std::vector<std::uint32_t> leaves_along(const Point& a, const Point& b) const;
+  // within that step may be left out). At most max_leaves: the walk stops
+  // there (the caller sees a full list).
+  std::vector<std::uint32_t> leaves_along(const Point& a, const Point& b, std::size_t max_leaves) const;
 
   // Inside/outside of an arbitrary point, using the given cell's lists (p
   // must lie in that cell); exact side test against the nearest feature.

@@ -115,5 +115,41 @@ TEST(Refinement, TwoVerticesNearALeafOnlyOnALongEdgeChain) {
   }
 }
 
+// leaves_along walks a segment's leaves in order: each one contains a point
+// of the segment, consecutive ones share a side or a corner, and every
+// sample point of the segment lies in a listed leaf; max_leaves stops it.
+TEST(Refinement, LeavesAlongASegment) {
+  const detail::ValidDomain vd = detail::validate(circle(12, 10));
+  const detail::Boundary boundary(vd);
+  FeatureTree tree(boundary, RefineOptions{});
+  tree.refine();
+  const Quadtree& qt = tree.quadtree();
+  for (const auto& [a, b] : std::vector<std::pair<Point, Point>>{{{-9, -3}, {8, 5}},
+                                                                 {{8, 5}, {-9, -3}},
+                                                                 {{0, -9.5}, {0, 9.5}},
+                                                                 {{3, 3}, {-3, -3}},
+                                                                 {{-9, 1}, {9, 1}}}) {
+    const std::vector<std::uint32_t> along = tree.leaves_along(a, b, 100000);
+    ASSERT_GE(along.size(), 2u);
+    EXPECT_EQ(along.front(), tree.leaf_containing(a));
+    EXPECT_EQ(along.back(), tree.leaf_containing(b));
+    for (std::size_t k = 0; k < along.size(); ++k) {
+      EXPECT_TRUE(qt.is_leaf(along[k]));
+      if (k == 0) continue;
+      // Neighbours: their closed boxes touch.
+      const Point p = qt.lower_left(qt.cells()[along[k - 1]].key),
+                  q = qt.lower_left(qt.cells()[along[k]].key);
+      const double gp = qt.size(qt.cells()[along[k - 1]].key), gq = qt.size(qt.cells()[along[k]].key);
+      EXPECT_TRUE(p.x <= q.x + gq && q.x <= p.x + gp && p.y <= q.y + gq && q.y <= p.y + gp) << k;
+    }
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const std::uint32_t c = tree.leaf_containing({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+      EXPECT_NE(std::find(along.begin(), along.end(), c), along.end()) << t;
+    }
+    EXPECT_EQ(tree.leaves_along(a, b, 3).size(), 3u);
+  }
+}
+
 }  // namespace
 }  // namespace nicemesh::quadtree

@@ -120,6 +120,9 @@ class Classifier {
       edge_alpha_[e] = opt_.slanted_alpha_near_axis +
                        (opt_.slanted_alpha_diagonal - opt_.slanted_alpha_near_axis) * tangent;
     }
+    for (std::uint32_t e = 0; e < b.edges.size(); ++e)
+      if (std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), b.edges[e].segment))
+        cut_edges_.push_back(e);
   }
 
   Classification run();
@@ -225,6 +228,7 @@ class Classifier {
   quadtree::Quadtree& qt_;
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
+  std::vector<std::uint32_t> cut_edges_;  // ring edges that are an acute vertex's cut A B
   // The per-cell caches below (millions of cells on a large mesh) are on
   // huge pages: they grow with every classification round.
   util::HugePageVector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
@@ -732,14 +736,16 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
 // intervals; evened, it has 377 leaves on A B and 19.1 degrees beside B).
 std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
   std::vector<std::uint32_t> out;
-  if (opt_.cut_segments.empty()) return out;
   const auto& bd = ft_.boundary();
-  for (std::uint32_t e = 0; e < bd.edges.size(); ++e) {
-    if (!std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), bd.edges[e].segment))
-      continue;
+  // A segment of length l crosses at most sqrt(2) l / g + 3 dyadic leaves
+  // of sides >= g, so a walk that finds more than this many has a smallest
+  // leaf below l / cut_base_max_cells: the rule leaves that cut alone.
+  const auto most = static_cast<std::size_t>(1.5 * opt_.cut_base_max_cells) + 4;
+  for (const std::uint32_t e : cut_edges_) {
     const Point& a = bd.vertices[bd.edges[e].a];
     const Point& b = bd.vertices[bd.edges[e].b];
-    const std::vector<std::uint32_t> along = ft_.leaves_along(a, b);
+    const std::vector<std::uint32_t> along = ft_.leaves_along(a, b, most + 1);
+    if (along.size() > most) continue;
     double smallest = std::numeric_limits<double>::infinity();
     for (std::uint32_t c : along) smallest = std::min(smallest, qt_.size(qt_.cells()[c].key));
     if (std::hypot(b.x - a.x, b.y - a.y) > opt_.cut_base_max_cells * smallest) continue;

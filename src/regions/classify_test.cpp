@@ -61,7 +61,8 @@ double worst_cut_base_ratio(const Domain& d, bool with_rule) {
     EXPECT_NE(e, boundary.edges.end());
     if (e == boundary.edges.end()) continue;
     double lo = 1e300, hi = 0;
-    for (const std::uint32_t c : tree.leaves_along(boundary.vertices[e->a], boundary.vertices[e->b])) {
+    for (const std::uint32_t c :
+         tree.leaves_along(boundary.vertices[e->a], boundary.vertices[e->b], 100000)) {
       const double g = tree.quadtree().size(tree.quadtree().cells()[c].key);
       lo = std::min(lo, g);
       hi = std::max(hi, g);
