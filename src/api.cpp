@@ -3,7 +3,6 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees.
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -127,7 +126,6 @@ Result mesh(const Domain& domain, const Options& options) {
 
   regions::ClassifyOptions classify_options;
   classify_options.cut_segments = reduced.cut_segment;
-  std::sort(classify_options.cut_segments.begin(), classify_options.cut_segments.end());
   const regions::Classification cls = regions::classify(tree, classify_options);
   clock.lap("regions");
 

@@ -120,9 +120,10 @@ class Classifier {
       edge_alpha_[e] = opt_.slanted_alpha_near_axis +
                        (opt_.slanted_alpha_diagonal - opt_.slanted_alpha_near_axis) * tangent;
     }
+    std::vector<std::uint32_t> cuts = opt_.cut_segments;
+    std::sort(cuts.begin(), cuts.end());
     for (std::uint32_t e = 0; e < b.edges.size(); ++e)
-      if (std::binary_search(opt_.cut_segments.begin(), opt_.cut_segments.end(), b.edges[e].segment))
-        cut_edges_.push_back(e);
+      if (std::binary_search(cuts.begin(), cuts.end(), b.edges[e].segment)) cut_edges_.push_back(e);
   }
 
   Classification run();
@@ -730,10 +731,17 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
 // CGAL-table files (counts and smallest angles), the long run of 10,003
 // (none refused) and the fresh one (the same 7 refused) do not change.
 // Evenly spaced, the nested strips keep 50 degrees on that cut from 30 to
-// 200 intervals, but make m^2 triangles for m intervals (40,000 in 0.7 s at
-// 200), hence cut_base_max_cells (256): a fuzzed 58.8-degree corner whose
-// cut is 516 of its smallest leaves long is left as it was (refused, 143
-// intervals; evened, it has 377 leaves on A B and 19.1 degrees beside B).
+// 800 intervals, but make m^2 triangles for m intervals (40,000 in 0.7 s at
+// 200, 160,000 in 3.9 s at 400, 640,000 in 16 s at 800), and the evened
+// cuts get about half an interval per smallest leaf of their length (104
+// on the cut above, 218 of its smallest leaves long), hence
+// cut_base_max_cells (512). With 256, a later fuzz run's corpus of 727
+// (644 meshed) kept 3 refused, two of them quadrilaterals at offset 1e6
+// whose cuts are 266 and 416 of their smallest leaves long (14.4 degrees;
+// "could not mesh the cut", 81 intervals); with 512 both mesh (27.9 and
+// 27.0 degrees, 35,990 and 50,247 triangles, under 0.5 s). A fuzzed
+// 58.8-degree corner whose cut is 516 long stays refused (143 intervals;
+// evened, it has 377 leaves on A B and 19.1 degrees beside B).
 std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
   std::vector<std::uint32_t> out;
   const auto& bd = ft_.boundary();

@@ -128,14 +128,14 @@ struct ClassifyOptions {
   // triangles).
   int max_rounds = 20000;
   // The cut A B of each acute vertex (acute_cut.hpp; segment indices of the
-  // reduced domain, sorted) gets evenly sized band leaves: a leaf that A B
+  // reduced domain) gets evenly sized band leaves: a leaf that A B
   // crosses is split while it is more than cut_base_size_ratio times the
   // smallest leaf A B crosses, unless A B would then be more than
   // cut_base_max_cells of the smallest leaves long (see
   // Classifier::uneven_cut_base_leaves for why and what was measured).
   std::vector<std::uint32_t> cut_segments;
   double cut_base_size_ratio = 2.0;
-  double cut_base_max_cells = 256.0;
+  double cut_base_max_cells = 512.0;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a

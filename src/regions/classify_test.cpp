@@ -1,9 +1,10 @@
 // The classifier's rule for the cuts of acute vertices (classify.cpp,
 // Classifier::uneven_cut_base_leaves): the leaves a cut A B crosses stay
 // within a size ratio of 2, so that the acute wedge gets about evenly
-// spaced band points on A B. The domains are the three that the engine
-// fuzzer found refused (fuzz/corpus/mesh_engine: 334bbb57..., 56bfdb85...
-// and wedge_33_intervals, duplicate vertices dropped).
+// spaced band points on A B. The domains are five that the engine fuzzer
+// found refused (fuzz/corpus/mesh_engine: 334bbb57..., 56bfdb85...,
+// wedge_33_intervals, cut_416_leaves and cut_266_leaves; duplicate
+// vertices dropped).
 #include "regions/classify.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +35,11 @@ const std::vector<Domain>& fuzzed_domains() {
       // A 23.5-degree vertex at (100.1, 0.1) and a 0.08-degree spike at
       // (65.1, 41.1); 33 intervals on the cut (14.3 degrees).
       Domain::from_rings({{{3.1, 0.1}, {3.1, 40.1}, {65.1, 41.1}, {8.1, 40.1}, {100.1, 0.1}}}),
+      // Two of session 25's fuzz run at offset 1e6, whose cuts are 416 and
+      // 266 of their smallest leaves long (refused with a cap of 256: "could
+      // not mesh the cut", 81 intervals, and 14.4 degrees).
+      Domain::from_rings({{{1e6, 1e6 + 1}, {1e6, 1e6 + 250}, {1e6 + 255, 1e6 + 120}, {1e6, 1e6}}}),
+      Domain::from_rings({{{1e6 + 250, 1e6 + 120}, {1e6 + 251, 1e6}, {1e6 + 250, 1e6}, {1e6, 1e6}}}),
   };
   return domains;
 }
@@ -49,10 +55,7 @@ double worst_cut_base_ratio(const Domain& d, bool with_rule) {
   quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
   tree.refine();
   ClassifyOptions options;
-  if (with_rule) {
-    options.cut_segments = reduced.cut_segment;
-    std::sort(options.cut_segments.begin(), options.cut_segments.end());
-  }
+  if (with_rule) options.cut_segments = reduced.cut_segment;
   classify(tree, options);
   double worst = 0;
   for (const std::uint32_t s : reduced.cut_segment) {
@@ -82,8 +85,12 @@ TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
   }
 }
 
+// The first three; the two at offset 1e6 (tens of thousands of triangles
+// whose exact check takes seconds with the sanitizers) are meshed and
+// checked by the fuzz corpus's replay (tools/run-tests.sh).
 TEST(Classify, CutsBesideACrawlMesh) {
-  for (const Domain& d : fuzzed_domains()) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Domain& d = fuzzed_domains()[k];
     const Result r = nicemesh::mesh(d);
     // G3: the smallest input angle stays whole (less rounding), every
     // Steiner angle >= 20.
@@ -94,6 +101,9 @@ TEST(Classify, CutsBesideACrawlMesh) {
       smallest_input = std::min(smallest_input, input.interior_angle_deg(v));
     testsupport::MeshBounds bounds;
     bounds.min_angle = std::min(20.0, smallest_input) - 1e-7;
+    // G2 within its rounding tolerance of 1e-7 degrees (the exact checker
+    // decides); the report's floating-point angles may show a few ulps more.
+    bounds.max_angle = 90.0 + 2e-7;
     EXPECT_EQ(testsupport::mesh_problems(d, r, bounds), "");
     EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
   }
