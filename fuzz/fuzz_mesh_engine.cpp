@@ -10,26 +10,20 @@
 // else aborts: a crash, a hang (libFuzzer's -timeout), a sanitizer report,
 // an untyped exception, a mesh the checker rejects, a Steiner angle below
 // c. A refusal is not a bug here; the property runs count those.
-#include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <nicemesh/nicemesh.hpp>
-#include <numbers>
 #include <vector>
+
+#include "geometry/predicates.hpp"
 
 namespace {
 
 constexpr double kC = 20.0;                 // README, G3
 constexpr double kRoundingDeg = 1e-7;       // G3's rounding allowance
 constexpr std::size_t kMaxTriangles = 2e6;  // a fuzz input is small; more is a size bug
-
-double corner_deg(const nicemesh::Point& o, const nicemesh::Point& p, const nicemesh::Point& q) {
-  const double ux = p.x - o.x, uy = p.y - o.y, vx = q.x - o.x, vy = q.y - o.y;
-  return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / std::numbers::pi;
-}
 
 // NICEMESH_FUZZ_VERBOSE=1 prints each input's outcome (to replay a corpus).
 bool verbose() {
@@ -101,12 +95,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& p : report.problems) std::fprintf(stderr, "  %s\n", p.c_str());
     fail("the checker rejects the mesh the engine returned", static_cast<double>(report.problems.size()));
   }
-  // G3 at Steiner corners, recomputed here rather than taken from the
-  // engine's own report.
+  // G3 at Steiner corners, recomputed here from the mesh rather than taken
+  // from the engine's own report.
   for (const auto& t : m.triangles)
     for (int k = 0; k < 3; ++k) {
       if (t[k] < m.num_input_vertices) continue;
-      const double a = corner_deg(m.vertices[t[k]], m.vertices[t[(k + 1) % 3]], m.vertices[t[(k + 2) % 3]]);
+      const double a = nicemesh::geometry::angle_deg(m.vertices[t[k]], m.vertices[t[(k + 1) % 3]],
+                                                     m.vertices[t[(k + 2) % 3]]);
       if (a < kC - kRoundingDeg) fail("a Steiner corner below c", a);
     }
   if (verbose()) std::fprintf(stderr, "meshed: %zu triangles\n", m.triangles.size());
