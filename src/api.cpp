@@ -30,32 +30,6 @@ namespace {
 // domains it supports today. Measured by the configuration census.
 constexpr double kMinAngleGuarantee = 20.0;
 
-// Input vertices below this angle are cut off by their isosceles triangle
-// and meshed by the acute wedge (acute_cut.hpp); the others by the band's
-// vertex fans (ring_band.hpp). With the ring band's square steps and the
-// clearance by slope, the general census meshes 601 of 611 cases with 40
-// and 608 with 50, 55, 60 and 65 (every edge case: the trapezoids' corners
-// of 45 to 47 degrees were the refused ones; 89.9 loses vertex cases);
-// 200 moderate domains 179 with 40 and 60, 140 of every family 64 / 65,
-// shared-data files 31 / 32. Before those changes, 60 had meshed 67
-// instead of 69 of 280 generated domains. Measured again in session 19
-// (with the foot splits of acute_cut.cpp): of the eleven domains the
-// property runs refused, 65 meshes seven and 70 eight (vertices of 60 to
-// 66 degrees whose band was two cells deep above the vertex), and the 37
-// CGAL-table files all mesh; but the census's 2:1 rows lose 2 cases with
-// 65 and 4 with 70 (trapezoid corners of 60 to 68 degrees: no strip for
-// the wedge, or angles below 20), their worst 23.50 -> 21.95. Kept at 60
-// until session 22: with legs of 0.2 of the edges from 60 degrees on
-// (acute_cut.cpp, kWideLegShare) every census case meshes with 63 and no
-// row drops (the acute 45-89 row 28.23 -> 29.00: its 60-degree vertex is
-// cut), and stars with holes 1359, moderate 2391 and slit 2196 of the long
-// run mesh (vertices of 60.7 to 62.1 degrees whose band between the tip
-// triangle and the staircase was two or three cells deep: 19.6, 14.5 and
-// 16.6 degrees before); with 65 and 70 every case meshes too, but rows drop
-// (the 2:1 row of theta 15-30 26.72 -> 24.39; with 70 also acute 45-89
-// 29.00 -> 26.73).
-constexpr double kCutAcuteBelow = 63.0;
-
 class StageClock {
  public:
   explicit StageClock(QualityReport& r, bool on)
@@ -115,7 +89,8 @@ Result mesh(const Domain& domain, const Options& options) {
   // The engine meshes the reduced domain, without the cut triangles; the
   // wedges join it at the end, on the points its bands put on each cut.
   const detail::Boundary input_boundary(vd);
-  const std::vector<regions::AcuteCut> cuts = regions::plan_acute_cuts(input_boundary, kCutAcuteBelow);
+  const std::vector<regions::AcuteCut> cuts =
+      regions::plan_acute_cuts(input_boundary, regions::kCutAcuteBelowDeg);
   const regions::ReducedDomain reduced = regions::cut_acute_vertices(vd, cuts);
   const detail::Boundary boundary(reduced.domain);
   quadtree::RefineOptions ro;

@@ -437,7 +437,7 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
                           {Family::comb, 7014},           {Family::comb, 7015}};
   // Stars with holes 1359, moderate 2391 and slit 2196 need the cut of
   // vertices below 63 degrees with the shorter legs of wide wedges
-  // (api.cpp, kCutAcuteBelow; acute_cut.cpp, kWideLegShare; before, angles
+  // (acute_cut.hpp, kCutAcuteBelowDeg; acute_cut.cpp, kWideLegShare; before, angles
   // of 19.6, 14.5 and 16.6 degrees beside vertices of 62.1, 62.0 and 60.7
   // degrees). Near-collinear runs 1092 and 2176 (offset by 1e6) need the
   // smaller clearance of nearly straight reflex vertices (classify.hpp,
@@ -452,6 +452,10 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // its 29.4-degree tip's cut has intervals of 0.033 to 0.25 of AB, where the
   // nested strips alone keep 18.5 degrees.
   cases.push_back({Family::spike, 3495});
+  // Stars with holes 3222 (a fresh set's seed) needs the cut below 68
+  // degrees (acute_cut.hpp, kCutAcuteBelowDeg): its vertex of 63.26
+  // degrees, three cells from a staircase wall, had no band before.
+  cases.push_back({Family::star_holes, 3222});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -27,9 +27,9 @@ namespace {
 // of 62 degrees, are refused with it (19.6 and 14.5 degrees; they meshed
 // before): the rule moves the staircase near such tips, it does not give
 // the band a construction for them. Since session 22 vertices below 63
-// degrees are cut (api.cpp, kCutAcuteBelow) and both mesh; the quadtree is
-// built on the reduced domain, so the rule now sees the acute vertices of
-// 63 to 90 degrees only.
+// degrees are cut (68 since session 26: acute_cut.hpp, kCutAcuteBelowDeg)
+// and both mesh; the quadtree is built on the reduced domain, so the rule
+// now sees the acute vertices of 68 to 90 degrees only.
 constexpr double kAcuteWedgeCells = 0.5;
 constexpr double kAcuteTipKeepOut = 0.125;
 

@@ -41,6 +41,17 @@ constexpr double kClearShare = 0.45;
 // triangles in all, 0.15 0.36 % and 0.1 0.59 %.
 constexpr double kWideWedgeFromDeg = 60.0;
 constexpr double kWideLegShare = 0.2;
+// ... and from 63 degrees (cut since session 26, up to acute_cut.hpp's
+// kCutAcuteBelowDeg of 68) shorter still. In the census's vertices off the
+// grid, a corner of 67 degrees beside a nearly vertical edge (theta 159,
+// phi 44) had legs of 1.7 across leaves of 0.03 to 0.25: 16.7 degrees in
+// the wedge, refused, with 0.2; 21.9 with 0.15 (25.8 with every leaf on the
+// cut of one size, which costs elsewhere: classify.cpp) and 22.9 with 0.1,
+// but with 0.1 a triangle of 54 degrees (two corners of 63) was refused.
+// 0.15 for all wedges from 60 on made 0.23 % more triangles on the 37
+// CGAL-table files than 0.2 below 63.
+constexpr double kWidestWedgeFromDeg = 63.0;
+constexpr double kWidestLegShare = 0.15;
 
 // The leg points A and B move to exactly representable points on their
 // edges (a dyadic parameter) by at most this fraction of their distance
@@ -89,8 +100,8 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // trapezoid corner of 68 degrees (thirteen intervals, 0.03 of AB at one end
 // and 0.17 at the other) still had no strip after four splits (the 0.17
 // became 0.05 and 0.12), though two midpoint splits would mesh it. With
-// the shorter legs of wide wedges (kWideLegShare) the cut goes up to 63
-// degrees (api.cpp, kCutAcuteBelow).
+// the shorter legs of wide wedges (kWideLegShare) the cut went up to 63
+// degrees, and with kWidestLegShare to 68 (acute_cut.hpp, kCutAcuteBelowDeg).
 constexpr std::size_t kFootSplitTries = 8;
 constexpr int kMaxFootSplits = 4;
 
@@ -214,7 +225,9 @@ std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& b, double below_de
           clear2, detail::squared_distance_to_segment(p, b.vertices[b.edges[e].a], b.vertices[b.edges[e].b]));
     }
     const double len_in = length(p, prev), len_out = length(p, next);
-    const double share = theta >= kWideWedgeFromDeg ? kWideLegShare : kLegShare;
+    const double share = theta >= kWidestWedgeFromDeg ? kWidestLegShare
+                         : theta >= kWideWedgeFromDeg ? kWideLegShare
+                                                      : kLegShare;
     const double s = std::min({share * len_in, share * len_out, kClearShare * std::sqrt(clear2)});
     // Exactly on the edges where the coordinates allow: a dyadic parameter
     // within a fraction kLegShift of the wanted one, or, for thin wedges,

@@ -15,8 +15,9 @@
 //
 // The size of the cut (the legs' length s):
 //   - s <= kLegShare * the length of each incident edge, so the cuts of the
-//     two ends of an edge leave its middle and never meet (a smaller share,
-//     kWideLegShare, for wedges of 60 degrees or more: acute_cut.cpp);
+//     two ends of an edge leave its middle and never meet (smaller shares,
+//     kWideLegShare and kWidestLegShare, for wedges of 60 and of 63 degrees
+//     or more: acute_cut.cpp);
 //   - s <= kClearShare * the distance from v to the nearest edge not incident
 //     to v, so v A B (inside the disc of radius s around v) holds no other
 //     boundary point, and two cuts are disjoint (their discs are);
@@ -26,8 +27,8 @@
 // This is our form of the paper's non-small-cut and constant-clearance
 // conditions for the reduced domain: AB is at distance s cos(theta / 2)
 // from v, and its clearance from the other features is a constant share of
-// v's. The pipeline cuts only vertices below kCutAcuteBelow (api.cpp, 63
-// degrees); why not every acute one: see the README's General engine
+// v's. The pipeline cuts only vertices below kCutAcuteBelowDeg (68
+// degrees, below); why not every acute one: see the README's General engine
 // section.
 #pragma once
 
@@ -46,6 +47,47 @@ struct AcuteCut {
   Point a, b;                // A on the incoming edge, B on the outgoing edge
   double theta_deg = 0;      // the interior angle at v
 };
+
+// The pipeline (api.cpp) cuts the input vertices below this angle and
+// meshes them with the acute wedge (acute_wedge.hpp); the others get the
+// band's vertex fans (ring_band.hpp). With the ring band's square steps and the
+// clearance by slope, the general census meshes 601 of 611 cases with 40
+// and 608 with 50, 55, 60 and 65 (every edge case: the trapezoids' corners
+// of 45 to 47 degrees were the refused ones; 89.9 loses vertex cases);
+// 200 moderate domains 179 with 40 and 60, 140 of every family 64 / 65,
+// shared-data files 31 / 32. Before those changes, 60 had meshed 67
+// instead of 69 of 280 generated domains. Measured again in session 19
+// (with the foot splits of acute_cut.cpp): of the eleven domains the
+// property runs refused, 65 meshes seven and 70 eight (vertices of 60 to
+// 66 degrees whose band was two cells deep above the vertex), and the 37
+// CGAL-table files all mesh; but the census's 2:1 rows lose 2 cases with
+// 65 and 4 with 70 (trapezoid corners of 60 to 68 degrees: no strip for
+// the wedge, or angles below 20), their worst 23.50 -> 21.95. Kept at 60
+// until session 22: with legs of 0.2 of the edges from 60 degrees on
+// (acute_cut.cpp, kWideLegShare) every census case meshes with 63 and no
+// row drops (the acute 45-89 row 28.23 -> 29.00: its 60-degree vertex is
+// cut), and stars with holes 1359, moderate 2391 and slit 2196 of the long
+// run mesh (vertices of 60.7 to 62.1 degrees whose band between the tip
+// triangle and the staircase was two or three cells deep: 19.6, 14.5 and
+// 16.6 degrees before); with 65 and 70 every case meshes too, but rows drop
+// (the 2:1 row of theta 15-30 26.72 -> 24.39; with 70 also acute 45-89
+// 29.00 -> 26.73). Up to 68 since session 26: the census's vertices off
+// the dyadic grid (ring_band_census_test.cpp, *OffTheGrid) showed the
+// band's own cut of vertices of 63 to 68 degrees (ring_band.cpp,
+// upper_step) as the weak spot: the triangles of 51 to 54 degrees (whose
+// other two corners are 63 to 64.5) kept 21.3 to 22.1 degrees, vertices
+// of 65.5 to 66 24.3, and stars with holes 3222 of the fresh run (a vertex
+// of 63.26 degrees, three cells from a staircase wall) had no band at all
+// (with that vertex turned up, no band to 63.4 degrees, then 14.2 to 18.8
+// degrees up to 66.3, refused). Cut below 68 (with the legs of acute_cut.cpp's
+// kWidestLegShare) all of those mesh at 25 or more, but the box corners of
+// 63 to 68 degrees in the obtuse and reflex rows are cut now: obtuse
+// 91-179 22.98 -> 21.93 (a 67-degree corner beside a nearly vertical
+// edge), reflex 181-269 26.00 -> 25.51; the off-grid rows' worst 21.26 ->
+// 21.93. The 37 CGAL-table files get 1.3 % more triangles (README). Cut
+// below 69 or 70, a vertex of 68 to 69 degrees in simple-polygon_150_743d6b9c
+// loses 26.89 -> 24.29 degrees.
+constexpr double kCutAcuteBelowDeg = 68.0;
 
 // The vertices below `below_deg` degrees, with their cuts.
 std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& boundary, double below_deg);

@@ -132,6 +132,23 @@ TEST(AcuteCut, WideWedgesTakeShorterLegs) {
   EXPECT_NEAR(cuts[0].theta_deg, 61.5, 1e-9);
   const double la = std::hypot(cuts[0].a.x - cuts[0].v.x, cuts[0].a.y - cuts[0].v.y);
   EXPECT_NEAR(la, 0.2 * h1, 1e-3 * 0.2 * h1);
+  // From 63 degrees on (cut below 68 since session 26) the share is 0.15:
+  // an isosceles triangle with a 65-degree apex at the origin and legs of
+  // 10 (its other corners, 57.5 degrees, are cut with 0.3 of the base).
+  {
+    const double apex = 65 * std::numbers::pi / 180;
+    const detail::ValidDomain tri =
+        detail::validate(Domain::from_rings({{{0, 0}, {10, 0}, {10 * std::cos(apex), 10 * std::sin(apex)}}}));
+    const detail::Boundary tb(tri);
+    const auto tri_cuts = plan_acute_cuts(tb, kCutAcuteBelowDeg);
+    ASSERT_EQ(tri_cuts.size(), 3u);
+    const auto at_origin = std::find_if(tri_cuts.begin(), tri_cuts.end(), [](const AcuteCut& c) {
+      return c.v == Point{0, 0};
+    });
+    ASSERT_NE(at_origin, tri_cuts.end());
+    EXPECT_NEAR(std::hypot(at_origin->a.x, at_origin->a.y), 1.5, 1.5e-3);
+    EXPECT_NEAR(std::hypot(at_origin->b.x, at_origin->b.y), 1.5, 1.5e-3);
+  }
   // A narrow tip keeps the share of 0.3: the 3.8-degree spike of
   // CutsOnlyTheVerticesBelowTheThreshold, whose edges are about 30 long.
   const detail::ValidDomain spike = detail::validate(spike_domain());

@@ -315,15 +315,15 @@ TEST(AcuteWedgeCensus, WorstAnglesOverAngleAndSpacing) {
 // intervals in runs whose lengths differ by factors of 2, 4 or 8 (a step
 // from one size to the next, a short or a long end interval, a fine run in
 // the middle, and a staircase 1 1 2 2 4 4 8 8 as the 2:1 balance grades
-// it), over the cut's angles (up to 63 degrees, api.cpp kCutAcuteBelow) and
-// 3 to 10 intervals. Spacings like these stopped the nested strips alone
+// it), over the cut's angles (up to 68 degrees, acute_cut.hpp's
+// kCutAcuteBelowDeg) and 3 to 10 intervals. Spacings like these stopped the nested strips alone
 // (spike 3495 of a fresh property run). The table gives, per pattern and
-// for narrow (1-40 degrees) and wide (50-62.9) wedges, the worst angle off
+// for narrow (1-40 degrees) and wide (50-67.9) wedges, the worst angle off
 // the apex of the nested strips alone and of the wedge (acute_vertex_wedge:
 // nested or graded), every wedge checked exactly.
 TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
   const auto start = std::chrono::steady_clock::now();
-  const double thetas[] = {1, 5, 10, 20, 30, 40, 50, 60, 62.9};
+  const double thetas[] = {1, 5, 10, 20, 30, 40, 50, 60, 62.9, 65, 67.9};
   const int ms[] = {3, 4, 5, 6, 8, 10};
   struct Pattern {
     const char* name;
@@ -370,7 +370,7 @@ TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
   };
   std::vector<Row> rows(patterns.size());
   std::mt19937_64 rng(20261223);
-  int cases = 0, failures = 0;
+  int cases = 0, failures = 0, wide_ratio8_failures = 0;
   for (std::size_t pi = 0; pi < patterns.size(); ++pi)
     for (const double theta : thetas)
       for (const int m : ms) {
@@ -395,7 +395,18 @@ TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
         const AcuteWedge w = acute_vertex_wedge(in.v, in.ab);
         const std::string problem = check_wedge(in, w, false);
         if (!problem.empty()) {
-          if (++failures <= 10) ADD_FAILURE() << where << ": " << problem;
+          ++failures;
+          // The wedges of 63 to 68 degrees (cut since session 26) find no
+          // construction on some spacings of ratio 8: counted, not a test
+          // failure (the engine evens the leaves along its cuts, classify.hpp
+          // cut_base_size_ratio, and splits band triangles on AB at feet
+          // where a wedge fails, or refuses the domain).
+          const bool known_limit = theta > 63 && pattern.ratio == 8 && problem == "construction failed";
+          if (known_limit) {
+            ++wide_ratio8_failures;
+          } else if (failures <= 10) {
+            ADD_FAILURE() << where << ": " << problem;
+          }
           continue;
         }
         // Never worse than the nested strips alone.
@@ -408,7 +419,7 @@ TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
   std::printf("acute wedge census, uneven spacing: %d cases, %d failed, %.1f s\n", cases, failures, seconds);
   std::printf("worst min angle off the apex (degrees); -1: some case failed\n");
   std::printf("%-12s %5s | %13s %13s | %13s %13s | %6s %6s\n", "pattern", "ratio", "nested 1-40",
-              "wedge 1-40", "nested 50-63", "wedge 50-63", "nested", "graded");
+              "wedge 1-40", "nested 50-68", "wedge 50-68", "nested", "graded");
   std::printf("%-12s %5s | %13s %13s | %13s %13s | %6s %6s\n", "", "", "", "", "", "", "failed", "");
   const auto cell = [](const Worst& w, int failed) { return failed > 0 || w.cases == 0 ? -1.0 : w.angle; };
   for (std::size_t pi = 0; pi < patterns.size(); ++pi) {
@@ -418,7 +429,10 @@ TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
                 cell(row.nested[1], row.nested_failed[1]), cell(row.wedge[1], 0),
                 row.nested_failed[0] + row.nested_failed[1], row.graded);
   }
-  EXPECT_EQ(failures, 0);
+  // Measured in session 26: 5 of the 60 cases of ratio 8 at 65 and 67.9
+  // degrees (steps and a long end, m 4 to 10) have no wedge; none else.
+  EXPECT_EQ(failures, wide_ratio8_failures);
+  EXPECT_LE(wide_ratio8_failures, 5);
   // Floors measured today: spacings of ratio 2 keep the nested strips'
   // quality; ratio 4 on narrow wedges gets above 24 degrees. The rest of the
   // table (ratio 4 on wide wedges, ratio 8) is below G3's 20 degrees in

@@ -741,7 +741,13 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
 // "could not mesh the cut", 81 intervals); with 512 both mesh (27.9 and
 // 27.0 degrees, 35,990 and 50,247 triangles, under 0.5 s). A fuzzed
 // 58.8-degree corner whose cut is 516 long stays refused (143 intervals;
-// evened, it has 377 leaves on A B and 19.1 degrees beside B).
+// evened, it has 377 leaves on A B and 19.1 degrees beside B). A ratio of
+// 1 (every leaf on A B of the smallest size; session 26) raised a
+// 67-degree corner of the census's vertices off the grid from 21.9 to
+// 25.8 degrees and left the 37 CGAL-table files as they were, but on the
+// fuzzer's working corpus of 727 it made 4.8 % more triangles (8 meshes
+// 1.5 times as large or more, one 3 times: 47,660 -> 144,937) and
+// refused one more domain (19.4 degrees): not taken.
 std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
   std::vector<std::uint32_t> out;
   const auto& bd = ft_.boundary();

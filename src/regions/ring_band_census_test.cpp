@@ -49,8 +49,15 @@ constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
 // with slanted ones and the wedge's near lines can be clamped into their
 // far intervals (acute_wedge.cpp, kNearClamp): every case meshes.
 constexpr int kEdgeFloor = 364;        // of 364
-constexpr int kVertexFloor = 72;       // of 72
+constexpr int kVertexFloor = 78;       // of 78
 constexpr int kSizeChangeFloor = 182;  // of 182
+// Smallest Steiner angles of the off-grid vertex rows (see
+// AcuteVerticesOffTheGrid), as measured in session 26, rounded down: acute
+// 1-39, 40-62, 62.5-70, 71-89, obtuse 91-179, reflex 181-269, 271-359
+// (23.88, 25.00, 25.61, 27.00, 21.93, 25.51, 26.57). With the cut below 63
+// degrees, as before that session, the rows were 23.88, 21.26, 24.25,
+// 27.00, 22.98, 26.00 and 26.57 (acute_cut.hpp, kCutAcuteBelowDeg).
+constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 21.9, 25.5, 26.5};
 
 struct Row {
   std::string name;
@@ -200,9 +207,11 @@ TEST(GeneralCensus, VertexAngles) {
   const std::vector<std::pair<std::string, std::vector<double>>> groups = {
       {"acute 1-30", {1, 2, 5, 10, 15, 20, 30}},
       {"acute 45-89", {45, 60, 75, 89}},
-      // Around the cut's threshold (api.cpp, kCutAcuteBelow = 63): cut with
-      // the wide wedges' legs below it, the band's vertex fan above.
-      {"acute 59.9-66", {59.9, 60.5, 61.5, 62.5, 62.99, 63, 64, 66}},
+      // Around the thresholds of the cut (acute_cut.hpp, kCutAcuteBelowDeg:
+      // 63 until session 26, 68 since) and of its legs (acute_cut.cpp,
+      // kWideWedgeFromDeg and kWidestWedgeFromDeg): cut below 68 degrees,
+      // the band's vertex fan from 68 on.
+      {"acute 59.9-70", {59.9, 60.5, 61.5, 62.5, 62.99, 63, 64, 66, 67.99, 68, 70}},
       {"obtuse 90.5-175", {90.5, 100, 120, 135, 150, 165, 175}},
       {"reflex 185-270.5", {185, 200, 225, 250, 270.5}},
       {"reflex 290-359", {290, 315, 340, 355, 359}},
@@ -219,6 +228,65 @@ TEST(GeneralCensus, VertexAngles) {
   }
   print_table(rows);
   EXPECT_GE(total_meshed(rows), kVertexFloor);
+}
+
+// The vertex rows again with the vertex off the dyadic grid (issue 3, item
+// 5: crossing offsets along the cell sides). VertexAngles puts v at the
+// origin, a corner of every cell size, at two rotations; here the whole
+// domain is translated by four offsets that are no dyadic fractions, at
+// five rotations, so the staircase meets v (and the domain's other
+// corners) in every position. The rows span theta from 1 to 359 degrees;
+// each row's smallest Steiner angle is asserted against the floor measured
+// when the row was made (session 26), and every case must mesh.
+struct OffGridRow {
+  std::string name;
+  std::vector<double> thetas;
+  double floor;  // smallest Steiner angle measured over the row
+};
+
+void run_off_grid_rows(const std::vector<OffGridRow>& specs) {
+  std::vector<Row> rows;
+  for (const OffGridRow& spec : specs) {
+    Row row;
+    row.name = "vertex off the grid, " + spec.name;
+    for (double theta : spec.thetas)
+      for (double phi : {3.0, 7.0, 17.0, 31.0, 44.0})
+        for (const Point offset :
+             {Point{0.13, 0.37}, Point{0.37, 0.71}, Point{0.71, 0.13}, Point{0.45, 0.9}}) {
+          std::vector<Point> ring = vertex_case(theta, phi);
+          for (Point& p : ring) p = {p.x + offset.x, p.y + offset.y};
+          run_case(row,
+                   "vertex theta " + std::to_string(theta) + " phi " + std::to_string(phi) + " offset (" +
+                       std::to_string(offset.x) + ", " + std::to_string(offset.y) + ")",
+                   {ring}, theta);
+        }
+    rows.push_back(row);
+  }
+  print_table(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].meshed, rows[i].cases) << rows[i].first_refusal;
+    EXPECT_GE(rows[i].worst_steiner, specs[i].floor) << rows[i].name;
+  }
+}
+
+std::vector<double> angles_from(double from, double to, double step) {
+  std::vector<double> out;
+  for (int k = 0; from + k * step <= to + 1e-9; ++k) out.push_back(from + k * step);
+  return out;
+}
+
+TEST(GeneralCensus, AcuteVerticesOffTheGrid) {
+  run_off_grid_rows({{"acute 1-39", angles_from(1, 39, 2), kOffGridFloor[0]},
+                     {"acute 40-62", angles_from(40, 62, 1), kOffGridFloor[1]},
+                     // Around the cut's threshold (acute_cut.hpp, kCutAcuteBelowDeg).
+                     {"acute 62.5-70", angles_from(62.5, 70, 0.5), kOffGridFloor[2]},
+                     {"acute 71-89", angles_from(71, 89, 1), kOffGridFloor[3]}});
+}
+
+TEST(GeneralCensus, ObtuseAndReflexVerticesOffTheGrid) {
+  run_off_grid_rows({{"obtuse 91-179", angles_from(91, 179, 4), kOffGridFloor[4]},
+                     {"reflex 181-269", angles_from(181, 269, 4), kOffGridFloor[5]},
+                     {"reflex 271-359", angles_from(271, 359, 4), kOffGridFloor[6]}});
 }
 
 // Squares of side 10 sqrt(2) rotated by alpha (their corners on a circle

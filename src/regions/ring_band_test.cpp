@@ -92,7 +92,7 @@ Domain cgshop_simple_polygon_60() {
 std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options) {
   const detail::ValidDomain vd = detail::validate(d);
   const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 60.0);  // api.cpp's kCutAcuteBelow
+  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, kCutAcuteBelowDeg);
   const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
   const detail::Boundary boundary(reduced.domain);
   quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
