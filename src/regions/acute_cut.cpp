@@ -46,7 +46,8 @@ constexpr double kWideLegShare = 0.2;
 // grid, a corner of 67 degrees beside a nearly vertical edge (theta 159,
 // phi 44) had legs of 1.7 across leaves of 0.03 to 0.25: 16.7 degrees in
 // the wedge, refused, with 0.2; 21.9 with 0.15 (25.8 with every leaf on the
-// cut of one size, which costs elsewhere: classify.cpp) and 22.9 with 0.1,
+// cut of one size, as the cuts of 63 degrees or more get: classify.hpp,
+// wide_cut_segments) and 22.9 with 0.1,
 // but with 0.1 a triangle of 54 degrees (two corners of 63) was refused.
 // 0.15 for all wedges from 60 on made 0.23 % more triangles on the 37
 // CGAL-table files than 0.2 below 63.

@@ -79,14 +79,14 @@ struct AcuteCut {
 // of 65.5 to 66 24.3, and stars with holes 3222 of the fresh run (a vertex
 // of 63.26 degrees, three cells from a staircase wall) had no band at all
 // (with that vertex turned up, no band to 63.4 degrees, then 14.2 to 18.8
-// degrees up to 66.3, refused). Cut below 68 (with the legs of acute_cut.cpp's
-// kWidestLegShare) all of those mesh at 25 or more, but the box corners of
-// 63 to 68 degrees in the obtuse and reflex rows are cut now: obtuse
-// 91-179 22.98 -> 21.93 (a 67-degree corner beside a nearly vertical
-// edge), reflex 181-269 26.00 -> 25.51; the off-grid rows' worst 21.26 ->
-// 21.93. The 37 CGAL-table files get 1.3 % more triangles (README). Cut
-// below 69 or 70, a vertex of 68 to 69 degrees in simple-polygon_150_743d6b9c
-// loses 26.89 -> 24.29 degrees.
+// degrees up to 66.3, refused). Cut below 68 (with the legs of
+// acute_cut.cpp's kWidestLegShare, and band leaves of one size along these
+// cuts, classify.hpp's wide_cut_segments) all of those mesh at 25 or
+// more; the box corners of 63 to 68 degrees in the obtuse and reflex rows,
+// cut now, keep 22.98 and 26.93 (their rows had 22.98 and 26.00); the
+// off-grid rows' worst goes 21.26 -> 22.98. The 37 CGAL-table files get
+// 1.3 % more triangles (README). Cut below 69 or 70, a vertex of 68 to 69
+// degrees in simple-polygon_150_743d6b9c loses 26.89 -> 24.29 degrees.
 constexpr double kCutAcuteBelowDeg = 68.0;
 
 // The vertices below `below_deg` degrees, with their cuts.

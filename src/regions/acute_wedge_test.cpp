@@ -398,9 +398,9 @@ TEST(AcuteWedgeCensus, UnevenSpacingFromSizeChanges) {
           ++failures;
           // The wedges of 63 to 68 degrees (cut since session 26) find no
           // construction on some spacings of ratio 8: counted, not a test
-          // failure (the engine evens the leaves along its cuts, classify.hpp
-          // cut_base_size_ratio, and splits band triangles on AB at feet
-          // where a wedge fails, or refuses the domain).
+          // failure (the engine gives these cuts band leaves of one size,
+          // classify.hpp wide_cut_segments, and splits band triangles on AB
+          // at feet where a wedge fails, or refuses the domain).
           const bool known_limit = theta > 63 && pattern.ratio == 8 && problem == "construction failed";
           if (known_limit) {
             ++wide_ratio8_failures;

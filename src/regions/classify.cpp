@@ -120,10 +120,16 @@ class Classifier {
       edge_alpha_[e] = opt_.slanted_alpha_near_axis +
                        (opt_.slanted_alpha_diagonal - opt_.slanted_alpha_near_axis) * tangent;
     }
-    std::vector<std::uint32_t> cuts = opt_.cut_segments;
+    std::vector<std::uint32_t> cuts = opt_.cut_segments, wide = opt_.wide_cut_segments;
     std::sort(cuts.begin(), cuts.end());
+    std::sort(wide.begin(), wide.end());
     for (std::uint32_t e = 0; e < b.edges.size(); ++e)
-      if (std::binary_search(cuts.begin(), cuts.end(), b.edges[e].segment)) cut_edges_.push_back(e);
+      if (std::binary_search(cuts.begin(), cuts.end(), b.edges[e].segment)) {
+        cut_edges_.push_back(e);
+        cut_size_ratio_.push_back(std::binary_search(wide.begin(), wide.end(), b.edges[e].segment)
+                                      ? opt_.wide_cut_base_size_ratio
+                                      : opt_.cut_base_size_ratio);
+      }
   }
 
   Classification run();
@@ -230,6 +236,7 @@ class Classifier {
   ClassifyOptions opt_;
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint32_t> cut_edges_;  // ring edges that are an acute vertex's cut A B
+  std::vector<double> cut_size_ratio_;    // per cut edge: its leaves' size ratio (ClassifyOptions)
   // The per-cell caches below (millions of cells on a large mesh) are on
   // huge pages: they grow with every classification round.
   util::HugePageVector<std::int8_t> raw_interior_;  // per cell: classify_leaves' result, -1 not yet computed
@@ -747,7 +754,14 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
 // 25.8 degrees and left the 37 CGAL-table files as they were, but on the
 // fuzzer's working corpus of 727 it made 4.8 % more triangles (8 meshes
 // 1.5 times as large or more, one 3 times: 47,660 -> 144,937) and
-// refused one more domain (19.4 degrees): not taken.
+// refused one more domain (19.4 degrees). So only the cuts of wide
+// wedges, 63 degrees or more (ClassifyOptions::wide_cut_segments, cut
+// since session 26 with legs of 0.15 of their edges), take a ratio of 1:
+// the 67-degree corner 25.8, the census's off-grid rows of obtuse and
+// reflex vertices 21.93 -> 22.98 and 25.51 -> 26.93, the 37 files the
+// same, and on the fuzz corpus 4 meshes change (3 smallest angles rise,
+// 23.49 -> 26.90, 24.10 -> 31.24, 26.27 -> 26.75, with 9 to 28 % more
+// triangles; one mesh 59,953 -> 138,272 triangles, 28.43 -> 26.79).
 std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
   std::vector<std::uint32_t> out;
   const auto& bd = ft_.boundary();
@@ -755,7 +769,8 @@ std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
   // of sides >= g, so a walk that finds more than this many has a smallest
   // leaf below l / cut_base_max_cells: the rule leaves that cut alone.
   const auto most = static_cast<std::size_t>(1.5 * opt_.cut_base_max_cells) + 4;
-  for (const std::uint32_t e : cut_edges_) {
+  for (std::size_t k = 0; k < cut_edges_.size(); ++k) {
+    const std::uint32_t e = cut_edges_[k];
     const Point& a = bd.vertices[bd.edges[e].a];
     const Point& b = bd.vertices[bd.edges[e].b];
     const std::vector<std::uint32_t> along = ft_.leaves_along(a, b, most + 1);
@@ -764,7 +779,7 @@ std::vector<std::uint32_t> Classifier::uneven_cut_base_leaves() const {
     for (std::uint32_t c : along) smallest = std::min(smallest, qt_.size(qt_.cells()[c].key));
     if (std::hypot(b.x - a.x, b.y - a.y) > opt_.cut_base_max_cells * smallest) continue;
     for (std::uint32_t c : along)
-      if (qt_.size(qt_.cells()[c].key) > opt_.cut_base_size_ratio * smallest) out.push_back(c);
+      if (qt_.size(qt_.cells()[c].key) > cut_size_ratio_[k] * smallest) out.push_back(c);
   }
   return out;
 }

@@ -135,6 +135,12 @@ struct ClassifyOptions {
   // Classifier::uneven_cut_base_leaves for why and what was measured).
   std::vector<std::uint32_t> cut_segments;
   double cut_base_size_ratio = 2.0;
+  // The cuts of wide wedges (segment indices, also in cut_segments) take
+  // wide_cut_base_size_ratio instead (1: every leaf on A B of one size).
+  // The pipeline lists the cuts of 63 degrees or more (api.cpp; see
+  // Classifier::uneven_cut_base_leaves).
+  std::vector<std::uint32_t> wide_cut_segments;
+  double wide_cut_base_size_ratio = 1.0;
   double cut_base_max_cells = 512.0;
 };
 

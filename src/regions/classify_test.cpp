@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -45,17 +46,20 @@ const std::vector<Domain>& fuzzed_domains() {
 }
 
 // The largest ratio of leaf sizes along any cut A B after classification,
-// with or without the rule (ClassifyOptions::cut_segments).
-double worst_cut_base_ratio(const Domain& d, bool with_rule) {
+// with or without the rule (ClassifyOptions::cut_segments), the cuts of
+// wedges of wide_from_deg or more listed as wide (wide_cut_segments).
+double worst_cut_base_ratio(const Domain& d, bool with_rule, double wide_from_deg = 180) {
   const detail::ValidDomain vd = detail::validate(d);
   const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, 63.0);
+  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, kCutAcuteBelowDeg);
   const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
   const detail::Boundary boundary(reduced.domain);
   quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
   tree.refine();
   ClassifyOptions options;
   if (with_rule) options.cut_segments = reduced.cut_segment;
+  for (std::size_t k = 0; with_rule && k < cuts.size(); ++k)
+    if (cuts[k].theta_deg >= wide_from_deg) options.wide_cut_segments.push_back(reduced.cut_segment[k]);
   classify(tree, options);
   double worst = 0;
   for (const std::uint32_t s : reduced.cut_segment) {
@@ -83,6 +87,41 @@ TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
     EXPECT_GE(without, 8.0);
     EXPECT_LE(with, 2.0);
   }
+}
+
+// The cuts of wide wedges get leaves of one size (api.cpp lists those of
+// 63 degrees or more): the census's off-grid box (GeneralCensus.
+// ObtuseAndReflexVerticesOffTheGrid, theta 159, phi 44, offset (0.45,
+// 0.9)), whose corner of 67 degrees beside a nearly vertical edge had
+// leaves of two sizes along its cut and 21.93 degrees in the wedge (25.78
+// with one size).
+TEST(Classify, WideCutsGetLeavesOfOneSize) {
+  const double phi = 44 * std::numbers::pi / 180, theta = 159 * std::numbers::pi / 180;
+  const auto on_box = [](double a) {
+    const double c = std::cos(a), s = std::sin(a), t = 8 / std::max(std::fabs(c), std::fabs(s));
+    return Point{t * c, t * s};
+  };
+  // The box corners as the census computes them (8 sqrt 2 at 45 and 135
+  // degrees, a few ulps off 8): the edge down from (-8, 8) is not quite
+  // vertical.
+  const double r = 8 * std::sqrt(2.0), q1 = std::numbers::pi / 4, q2 = 3 * std::numbers::pi / 4;
+  std::vector<Point> ring{{0, 0},
+                          on_box(phi),
+                          {r * std::cos(q1), r * std::sin(q1)},
+                          {r * std::cos(q2), r * std::sin(q2)},
+                          on_box(phi + theta)};
+  for (Point& p : ring) p = {p.x + 0.45, p.y + 0.9};
+  const Domain d = Domain::from_rings({ring});
+  const double narrow_rule = worst_cut_base_ratio(d, true), wide_rule = worst_cut_base_ratio(d, true, 63);
+  std::printf("leaf size ratio along the cuts: %g as a narrow cut, %g as a wide one\n", narrow_rule,
+              wide_rule);
+  EXPECT_EQ(narrow_rule, 2.0);
+  EXPECT_EQ(wide_rule, 1.0);
+  const Result mesh_result = nicemesh::mesh(d);
+  testsupport::MeshBounds bounds;
+  bounds.max_angle = 90.0 + 2e-7;  // G2 within its tolerance (the checker decides)
+  EXPECT_EQ(testsupport::mesh_problems(d, mesh_result, bounds), "");
+  EXPECT_GE(mesh_result.report.min_steiner_angle_deg, 25.5);
 }
 
 // The first three; the two at offset 1e6 (tens of thousands of triangles

@@ -54,10 +54,13 @@ constexpr int kSizeChangeFloor = 182;  // of 182
 // Smallest Steiner angles of the off-grid vertex rows (see
 // AcuteVerticesOffTheGrid), as measured in session 26, rounded down: acute
 // 1-39, 40-62, 62.5-70, 71-89, obtuse 91-179, reflex 181-269, 271-359
-// (23.88, 25.00, 25.61, 27.00, 21.93, 25.51, 26.57). With the cut below 63
+// (23.88, 25.00, 25.61, 27.00, 22.98, 26.93, 26.57). With the cut below 63
 // degrees, as before that session, the rows were 23.88, 21.26, 24.25,
-// 27.00, 22.98, 26.00 and 26.57 (acute_cut.hpp, kCutAcuteBelowDeg).
-constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 21.9, 25.5, 26.5};
+// 27.00, 22.98, 26.00 and 26.57 (acute_cut.hpp, kCutAcuteBelowDeg); with
+// the cut below 68 but leaves of two sizes along its wide cuts, obtuse
+// 21.93 (a 67-degree corner) and reflex 181-269 25.51 (classify.hpp,
+// wide_cut_segments).
+constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
 
 struct Row {
   std::string name;
