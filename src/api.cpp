@@ -30,11 +30,6 @@ namespace {
 // domains it supports today. Measured by the configuration census.
 constexpr double kMinAngleGuarantee = 20.0;
 
-// Cuts of vertices of this angle or more (acute_cut.hpp; legs of 0.15 of
-// their edges from 63 degrees) get band leaves of one size along A B
-// (ClassifyOptions::wide_cut_segments); narrower ones within a ratio of 2.
-constexpr double kOneSizeCutBaseFromDeg = 63.0;
-
 class StageClock {
  public:
   explicit StageClock(QualityReport& r, bool on)
@@ -107,7 +102,7 @@ Result mesh(const Domain& domain, const Options& options) {
   regions::ClassifyOptions classify_options;
   classify_options.cut_segments = reduced.cut_segment;
   for (std::size_t k = 0; k < cuts.size(); ++k)
-    if (cuts[k].theta_deg >= kOneSizeCutBaseFromDeg)
+    if (cuts[k].theta_deg >= regions::kWidestWedgeFromDeg)
       classify_options.wide_cut_segments.push_back(reduced.cut_segment[k]);
   const regions::Classification cls = regions::classify(tree, classify_options);
   clock.lap("regions");

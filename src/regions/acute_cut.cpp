@@ -51,7 +51,8 @@ constexpr double kWideLegShare = 0.2;
 // but with 0.1 a triangle of 54 degrees (two corners of 63) was refused.
 // 0.15 for all wedges from 60 on made 0.23 % more triangles on the 37
 // CGAL-table files than 0.2 below 63.
-constexpr double kWidestWedgeFromDeg = 63.0;
+// (kWidestWedgeFromDeg is in acute_cut.hpp: the classifier's one-size
+// leaves along a cut start there too.)
 constexpr double kWidestLegShare = 0.15;
 
 // The leg points A and B move to exactly representable points on their

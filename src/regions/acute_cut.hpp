@@ -89,6 +89,13 @@ struct AcuteCut {
 // degrees in simple-polygon_150_743d6b9c loses 26.89 -> 24.29 degrees.
 constexpr double kCutAcuteBelowDeg = 68.0;
 
+// The widest wedges, from this angle up to kCutAcuteBelowDeg: their legs
+// are the shortest share of their edges (acute_cut.cpp, kWidestLegShare),
+// and the pipeline gives their cuts band leaves of one size along A B
+// (api.cpp; classify.hpp, wide_cut_segments), the others within a ratio
+// of 2.
+constexpr double kWidestWedgeFromDeg = 63.0;
+
 // The vertices below `below_deg` degrees, with their cuts.
 std::vector<AcuteCut> plan_acute_cuts(const detail::Boundary& boundary, double below_deg);
 

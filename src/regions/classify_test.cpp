@@ -19,6 +19,7 @@
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
 #include "regions/acute_cut.hpp"
+#include "support/census_domains.hpp"
 #include "support/mesh_verdict.hpp"
 
 namespace nicemesh::regions {
@@ -96,23 +97,11 @@ TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
 // leaves of two sizes along its cut and 21.93 degrees in the wedge (25.78
 // with one size).
 TEST(Classify, WideCutsGetLeavesOfOneSize) {
-  const double phi = 44 * std::numbers::pi / 180, theta = 159 * std::numbers::pi / 180;
-  const auto on_box = [](double a) {
-    const double c = std::cos(a), s = std::sin(a), t = 8 / std::max(std::fabs(c), std::fabs(s));
-    return Point{t * c, t * s};
-  };
-  // The box corners as the census computes them (8 sqrt 2 at 45 and 135
-  // degrees, a few ulps off 8): the edge down from (-8, 8) is not quite
-  // vertical.
-  const double r = 8 * std::sqrt(2.0), q1 = std::numbers::pi / 4, q2 = 3 * std::numbers::pi / 4;
-  std::vector<Point> ring{{0, 0},
-                          on_box(phi),
-                          {r * std::cos(q1), r * std::sin(q1)},
-                          {r * std::cos(q2), r * std::sin(q2)},
-                          on_box(phi + theta)};
+  std::vector<Point> ring = testsupport::vertex_case(159, 44);
   for (Point& p : ring) p = {p.x + 0.45, p.y + 0.9};
   const Domain d = Domain::from_rings({ring});
-  const double narrow_rule = worst_cut_base_ratio(d, true), wide_rule = worst_cut_base_ratio(d, true, 63);
+  const double narrow_rule = worst_cut_base_ratio(d, true),
+               wide_rule = worst_cut_base_ratio(d, true, kWidestWedgeFromDeg);
   std::printf("leaf size ratio along the cuts: %g as a narrow cut, %g as a wide one\n", narrow_rule,
               wide_rule);
   EXPECT_EQ(narrow_rule, 2.0);

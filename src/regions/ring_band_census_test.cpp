@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "support/census_domains.hpp"
 #include "support/mesh_verdict.hpp"
 
 namespace nicemesh {
@@ -102,36 +103,7 @@ std::vector<Point> edge_case(double theta_deg, double offset) {
   return {{0, 0}, {8, 0}, {8, h1}, {0, h0}};
 }
 
-// Where the ray from the origin in direction phi leaves the box [-L, L]^2.
-Point on_box(double phi, double L) {
-  const double c = std::cos(phi), s = std::sin(phi);
-  const double t = L / std::max(std::fabs(c), std::fabs(s));
-  return {t * c, t * s};
-}
-
-// A vertex v = (0, 0) of interior angle theta: the outgoing edge at angle
-// phi, the incoming one from angle phi + theta (counter-clockwise ring).
-// Below 90 degrees the triangle v A B (its other angles are >= 45); from 90
-// on the box [-8, 8]^2 with the wedge outside the angle cut away (its edges
-// meet the box at 45 to 135 degrees).
-std::vector<Point> vertex_case(double theta_deg, double phi_deg) {
-  const double L = 8.0;
-  const double phi = phi_deg * kPi / 180.0, theta = theta_deg * kPi / 180.0;
-  if (theta_deg < 90)
-    return {{0, 0},
-            {L * std::cos(phi), L * std::sin(phi)},
-            {L * std::cos(phi + theta), L * std::sin(phi + theta)}};
-  std::vector<Point> ring{{0, 0}, on_box(phi, L)};
-  // Box corners strictly between phi and phi + theta, counter-clockwise.
-  for (int k = 0; k < 8; ++k) {
-    double a = kPi / 4 + kPi / 2 * k;
-    if (a <= phi) continue;
-    if (a >= phi + theta) break;
-    ring.push_back({L * std::sqrt(2.0) * std::cos(a), L * std::sqrt(2.0) * std::sin(a)});
-  }
-  ring.push_back(on_box(phi + theta, L));
-  return ring;
-}
+using testsupport::vertex_case;
 
 void print_table(const std::vector<Row>& rows) {
   std::printf(
