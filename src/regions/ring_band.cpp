@@ -2047,12 +2047,19 @@ RingBand::Search RingBand::search(bool lean_tier) {
   // see solve), so that second full solve is skipped.
   // The same holds for a first bar: the starts look only for bands with
   // every score above opt_.first_bar_deg, and again with no bar if none
-  // has one. Either way the band is the best one, as without the bar.
-  const float first_bar =
-      opt_.first_bar_deg > 0
-          ? static_cast<float>(std::pow(std::sin(opt_.first_bar_deg * (3.14159265358979323846 / 180)), 2))
-          : kUnreached;
-  for (const float bar : {first_bar, kUnreached}) {
+  // has one (before it, above opt_.early_bar_deg). Either way the band is
+  // the best one, as without the bars. The lean tier stops after
+  // first_bar_deg.
+  auto bar_of = [](double deg) {
+    return deg > 0 ? static_cast<float>(std::pow(std::sin(deg * (kPi / 180)), 2)) : kUnreached;
+  };
+  const float first_bar = bar_of(opt_.first_bar_deg);
+  std::vector<float> bars;
+  if (first_bar > kUnreached && opt_.early_bar_deg > opt_.first_bar_deg)
+    bars.push_back(bar_of(opt_.early_bar_deg));
+  bars.push_back(first_bar);
+  if (first_bar > kUnreached) bars.push_back(kUnreached);
+  for (const float bar : bars) {
     best = bar;
     if (starts.empty()) break;
     const float s0 = solve(starts.front(), true, best);
@@ -2074,7 +2081,7 @@ RingBand::Search RingBand::search(bool lean_tier) {
         out.back_of_best = false;
       }
     }
-    if (out.best_x >= 0 || bar == kUnreached || lean_tier) break;
+    if (out.best_x >= 0 || bar == kUnreached || (lean_tier && bar == first_bar)) break;
   }
   out.best = out.best_x < 0 ? kUnreached : best;
   return out;

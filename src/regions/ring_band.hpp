@@ -77,6 +77,15 @@ struct RingBandOptions {
   // none: the band is the same either way, and the bar spares the states
   // that only worse triangles reach (ring_band.cpp, run). 0: no first bar.
   double first_bar_deg = 25.0;
+  // Before first_bar_deg the program tries this higher bar (0: none): the
+  // band is again the same (the best one, if its score is above the bar;
+  // otherwise the search goes on with first_bar_deg), and a higher bar
+  // spares more states. 26.5 is just below atan(1/2) = 26.57 degrees, the
+  // smallest angle of the quadtree's 1:2 right triangles, which most bands
+  // reach: on the 37 shared-data files of the CGAL table the band stage
+  // took 4.16 s instead of 4.59 (identical meshes); a bar above the bands'
+  // best costs a sweep that fails (27.5 or more: no gain there).
+  double early_bar_deg = 26.5;
   // Lean fans first: the program first runs without the ring points 12
   // degrees to either side of the nearby staircase vertices' directions at
   // the vertices within this many degrees of straight (add_ring_points),

@@ -326,6 +326,50 @@ RingBandOptions without_lean_tier() {
   return options;
 }
 
+// The smallest angle of a band at its Steiner corners (the corners at input
+// vertices keep the input angle, which the program does not score).
+double smallest_steiner_angle(const Domain& d, const BandResult& band) {
+  const detail::Boundary b(detail::validate(d));
+  double smallest = 180;
+  for (const auto& t : band.triangles)
+    for (int q = 0; q < 3; ++q) {
+      if (std::find(b.vertices.begin(), b.vertices.end(), t[q]) != b.vertices.end()) continue;
+      smallest = std::min(smallest, geometry::angle_deg(t[q], t[(q + 1) % 3], t[(q + 2) % 3]));
+    }
+  return smallest;
+}
+
+// The early bar (RingBandOptions::early_bar_deg, 26.5 degrees) spares
+// states but never changes a band: a ring whose best band is above it
+// keeps that band, one whose best is below it gets the band of the first
+// bar (25) or of no bar, with the lean tier and without it. The domains
+// have rings of both kinds (the test fails if they lose either): the
+// letter A, a CG:SHOP polygon, Triangle's double_hex2.poly and spiral 1248
+// of the long run, whose outer ring has no lean band above 25 degrees.
+TEST(RingBandBars, EarlyBarKeepsTheBands) {
+  const std::vector<Domain> domains{
+      capital_a(), cgshop_simple_polygon_60(),
+      io::read_domain(testdata::data_dir() + "/triangle/double_hex2.poly"),
+      generated(testgen::general::Family::spiral, 1248, testgen::Transform::none)};
+  int above = 0, below = 0;
+  for (const RingBandOptions& tiers : {RingBandOptions{}, without_lean_tier()}) {
+    RingBandOptions no_early = tiers;
+    no_early.early_bar_deg = 0;
+    for (const Domain& d : domains) {
+      const std::vector<BandResult> early = bands_and_wedges(d, tiers);
+      const std::vector<BandResult> late = bands_and_wedges(d, no_early);
+      ASSERT_EQ(early.size(), late.size());
+      for (std::size_t r = 0; r < early.size(); ++r) {
+        EXPECT_FALSE(early[r].triangles.empty()) << "ring " << r;
+        EXPECT_EQ(early[r].triangles, late[r].triangles) << "ring " << r;
+        (smallest_steiner_angle(d, early[r]) > tiers.early_bar_deg ? above : below) += 1;
+      }
+    }
+  }
+  EXPECT_GT(above, 0) << "no band above the early bar: the test lost its case";
+  EXPECT_GT(below, 0) << "no band below the early bar: the test lost its case";
+}
+
 // A fine circle (a 400-gon of radius 100: vertices of 179.1 degrees, edges
 // of 1.6) takes the lean tier (ring_band.cpp, run): the outer ring's band
 // comes from the lean ring points, every angle of it above the first bar
