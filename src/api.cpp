@@ -10,25 +10,19 @@
 #include <unordered_map>
 #include <vector>
 
-#include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "engine_stages.hpp"
 #include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
-#include "quadtree/refine.hpp"
-#include "regions/acute_cut.hpp"
 #include "regions/classify.hpp"
-#include "regions/rect_band.hpp"
-#include "regions/ring_band.hpp"
 
 namespace nicemesh {
 namespace {
 
-// The smallest angle the engine guarantees at every corner (G3's c) for the
-// domains it supports today. Measured by the configuration census.
-constexpr double kMinAngleGuarantee = 20.0;
+using detail::kMinAngleGuarantee;
 
 class StageClock {
  public:
@@ -88,38 +82,21 @@ Result mesh(const Domain& domain, const Options& options) {
 
   // The engine meshes the reduced domain, without the cut triangles; the
   // wedges join it at the end, on the points its bands put on each cut.
-  const detail::Boundary input_boundary(vd);
-  const std::vector<regions::AcuteCut> cuts =
-      regions::plan_acute_cuts(input_boundary, regions::kCutAcuteBelowDeg);
-  const regions::ReducedDomain reduced = regions::cut_acute_vertices(vd, cuts);
-  const detail::Boundary boundary(reduced.domain);
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
-  quadtree::FeatureTree tree(boundary, ro);
-  tree.refine();
+  detail::EngineStages stages(vd, ro);
+  stages.tree.refine();
   clock.lap("quadtree");
 
-  regions::ClassifyOptions classify_options;
-  classify_options.cut_segments = reduced.cut_segment;
-  for (std::size_t k = 0; k < cuts.size(); ++k)
-    if (cuts[k].theta_deg >= regions::kWidestWedgeFromDeg)
-      classify_options.wide_cut_segments.push_back(reduced.cut_segment[k]);
-  const regions::Classification cls = regions::classify(tree, classify_options);
+  const regions::Classification cls = regions::classify(stages.tree, stages.classify_options());
   clock.lap("regions");
 
-  std::vector<regions::BandResult> bands;
-  bands.reserve(cls.stairs.size());
-  const std::vector<bool> general = boundary.slanted_rings();
-  regions::RingBandOptions band_options;
-  band_options.cut_segments = reduced.cut_segment;
-  for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(general[r] ? regions::ring_band(tree, r, cls.stairs[r], band_options)
-                               : regions::rectilinear_band(tree, r, cls.stairs[r]));
-  regions::BandResult wedges = regions::mesh_acute_cuts(reduced, boundary, cuts, bands, kMinAngleGuarantee);
+  std::vector<regions::BandResult> bands = stages.ring_bands(cls);
+  regions::BandResult wedges = stages.acute_wedges(bands);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
 
-  result.mesh = detail::assemble_mesh(vd, tree, cls, bands);
+  result.mesh = detail::assemble_mesh(vd, stages.tree, cls, bands);
   clock.lap("assembly");
 
   detail::compute_quality(result.mesh, result.report);
@@ -129,8 +106,9 @@ Result mesh(const Domain& domain, const Options& options) {
   // at least c) that is c. Never return a mesh that breaks it.
   if (result.report.min_angle_deg < kMinAngleGuarantee) {
     std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
-    for (std::uint32_t v = 0; v < input_boundary.vertices.size(); ++v)
-      input_angle.emplace(geometry::key_of(input_boundary.vertices[v]), input_boundary.interior_angle_deg(v));
+    for (std::uint32_t v = 0; v < stages.input_boundary.vertices.size(); ++v)
+      input_angle.emplace(geometry::key_of(stages.input_boundary.vertices[v]),
+                          stages.input_boundary.interior_angle_deg(v));
     // Name the worst corner (the largest shortfall), not the first one
     // found: that is where the mesh is furthest from the guarantee.
     double worst_shortfall = 0, worst_angle = 0;

@@ -18,6 +18,7 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "engine_stages.hpp"
 #include "regions/acute_cut.hpp"
 #include "support/census_domains.hpp"
 #include "support/mesh_verdict.hpp"
@@ -51,16 +52,16 @@ const std::vector<Domain>& fuzzed_domains() {
 // wedges of wide_from_deg or more listed as wide (wide_cut_segments).
 double worst_cut_base_ratio(const Domain& d, bool with_rule, double wide_from_deg = 180) {
   const detail::ValidDomain vd = detail::validate(d);
-  const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, kCutAcuteBelowDeg);
-  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
-  const detail::Boundary boundary(reduced.domain);
-  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
-  tree.refine();
+  detail::EngineStages stages(vd, quadtree::RefineOptions{});
+  stages.tree.refine();
+  const ReducedDomain& reduced = stages.reduced;
+  const detail::Boundary& boundary = stages.boundary;
+  quadtree::FeatureTree& tree = stages.tree;
   ClassifyOptions options;
   if (with_rule) options.cut_segments = reduced.cut_segment;
-  for (std::size_t k = 0; with_rule && k < cuts.size(); ++k)
-    if (cuts[k].theta_deg >= wide_from_deg) options.wide_cut_segments.push_back(reduced.cut_segment[k]);
+  for (std::size_t k = 0; with_rule && k < stages.cuts.size(); ++k)
+    if (stages.cuts[k].theta_deg >= wide_from_deg)
+      options.wide_cut_segments.push_back(reduced.cut_segment[k]);
   classify(tree, options);
   double worst = 0;
   for (const std::uint32_t s : reduced.cut_segment) {

@@ -16,6 +16,7 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "engine_stages.hpp"
 #include "gen/general_gen.hpp"
 #include "geometry/triangle_quality.hpp"
 #include "io/formats.hpp"
@@ -86,23 +87,16 @@ Domain cgshop_simple_polygon_60() {
         {2283, 1121}, {2213, 1368}, {2159, 1613}, {2414, 1532}}});
 }
 
-// The pipeline's stages as nicemesh::mesh runs them up to the acute wedges,
-// with the given band options; throws what the first failing stage throws.
-// Returns the bands.
+// The pipeline's stages as nicemesh::mesh runs them up to the acute wedges
+// (detail::EngineStages), with the given band options; throws what the
+// first failing stage throws. Returns the bands.
 std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options) {
   const detail::ValidDomain vd = detail::validate(d);
-  const detail::Boundary input(vd);
-  const std::vector<AcuteCut> cuts = plan_acute_cuts(input, kCutAcuteBelowDeg);
-  const ReducedDomain reduced = cut_acute_vertices(vd, cuts);
-  const detail::Boundary boundary(reduced.domain);
-  quadtree::FeatureTree tree(boundary, quadtree::RefineOptions{});
-  tree.refine();
-  const Classification cls = classify(tree, ClassifyOptions{});
-  options.cut_segments = reduced.cut_segment;
-  std::vector<BandResult> bands;
-  for (std::uint32_t r = 0; r < cls.stairs.size(); ++r)
-    bands.push_back(ring_band(tree, r, cls.stairs[r], options));
-  mesh_acute_cuts(reduced, boundary, cuts, bands, 20.0);  // api.cpp's kMinAngleGuarantee
+  detail::EngineStages stages(vd, quadtree::RefineOptions{});
+  stages.tree.refine();
+  const Classification cls = classify(stages.tree, stages.classify_options());
+  std::vector<BandResult> bands = stages.ring_bands(cls, std::move(options));
+  stages.acute_wedges(bands);
   return bands;
 }
 
