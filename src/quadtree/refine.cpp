@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "geometry/predicates.hpp"
 
@@ -377,25 +379,73 @@ std::vector<std::uint32_t> FeatureTree::leaves_along(const Point& a, const Point
   return out;
 }
 
-bool FeatureTree::block_unchanged(const DoneBlock& d) const {
+namespace {
+// Scanning the newer cells pays while they are few (a classification
+// round splits a few teeth); past that, the block is looked at again.
+// Regions stage of earcut's issue35.json: 3.6 s looking at every block,
+// 2.3 s with this limit, 2.5 s with 256, 3.0 s with 4096.
+constexpr std::size_t kMaxScan = 1024;
+
+struct CellBox {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -std::numeric_limits<double>::infinity(), y1 = x1;
+  void add(const CellBox& b) {
+    x0 = std::min(x0, b.x0);
+    y0 = std::min(y0, b.y0);
+    x1 = std::max(x1, b.x1);
+    y1 = std::max(y1, b.y1);
+  }
+  // The same strict test as block_unchanged's per box: a box that meets
+  // [lo, hi] so makes the union meet it so too.
+  bool meets(const Point& lo, const Point& hi) const {
+    return x0 < hi.x && x1 > lo.x && y0 < hi.y && y1 > lo.y;
+  }
+};
+
+// The box of the cell split to make cell c (cells after the root come in
+// fours, the children of one split: indices 4m + 1 to 4m + 4).
+CellBox split_box(const Quadtree& tree, std::size_t c) {
+  const CellKey& k = tree.cells()[c].key;
+  const CellKey parent{k.i >> 1, k.j >> 1, k.level - 1};
+  const Point lo = tree.lower_left(parent);
+  const double g = tree.size(parent);
+  return {lo.x, lo.y, lo.x + g, lo.y + g};
+}
+}  // namespace
+
+// For one pass of refine_vertex_blocks: suffix[m] is the union of the split
+// boxes of cells first + 4m to n0 (the cells when the pass began, the last
+// kMaxScan of them), `fresh` that of the cells made during the pass (up to
+// fresh_upto). The union of the boxes a block's scan would look at is
+// within the two, so where they miss the block the scan would find nothing.
+struct FeatureTree::SplitBoxes {
+  std::size_t first = 1, n0 = 1, fresh_upto = 1;
+  std::vector<CellBox> suffix;
+  CellBox fresh;
+  explicit SplitBoxes(const Quadtree& tree) : n0(tree.cells().size()), fresh_upto(n0) {
+    first = n0 > kMaxScan + 1 ? n0 - kMaxScan : 1;  // both 1 mod 4, as every cell count is
+    suffix.resize((n0 - first) / 4 + 1);
+    for (std::size_t m = suffix.size() - 1; m-- > 0;) {
+      suffix[m] = suffix[m + 1];
+      suffix[m].add(split_box(tree, first + 4 * m));
+    }
+  }
+  // The union for the cells from `since` (at least first) to now.
+  CellBox since(const Quadtree& tree, std::size_t since_cells) {
+    for (; fresh_upto < tree.cells().size(); fresh_upto += 4) fresh.add(split_box(tree, fresh_upto));
+    CellBox u = fresh;
+    if (since_cells < n0) u.add(suffix[(since_cells - first) / 4]);
+    return u;
+  }
+};
+
+bool FeatureTree::block_unchanged(const DoneBlock& d, SplitBoxes& split) const {
   const auto& cells = tree.cells();
   if (d.cells_then == 0) return false;
-  // Scanning the newer cells pays while they are few (a classification
-  // round splits a few teeth); past that, the block is looked at again.
-  // Regions stage of earcut's issue35.json: 3.6 s looking at every block,
-  // 2.3 s with this limit, 2.5 s with 256, 3.0 s with 4096.
-  constexpr std::size_t kMaxScan = 1024;
   if (cells.size() - d.cells_then > kMaxScan) return false;
-  // Cells after the root come in fours (the children of one split, made
-  // together: indices 4m + 1 to 4m + 4), so the split cells' boxes are the
-  // ones to test, one per four new cells.
-  for (std::size_t c = d.cells_then; c < cells.size(); c += 4) {
-    const CellKey& k = cells[c].key;
-    const CellKey parent{k.i >> 1, k.j >> 1, k.level - 1};
-    const Point lo = tree.lower_left(parent);
-    const double g = tree.size(parent);
-    if (lo.x < d.hi.x && lo.x + g > d.lo.x && lo.y < d.hi.y && lo.y + g > d.lo.y) return false;
-  }
+  if (!split.since(tree, d.cells_then).meets(d.lo, d.hi)) return true;
+  for (std::size_t c = d.cells_then; c < cells.size(); c += 4)
+    if (split_box(tree, c).meets(d.lo, d.hi)) return false;
   return true;
 }
 
@@ -404,9 +454,10 @@ bool FeatureTree::refine_vertex_blocks(bool backwards) {
   const int b = options_.vertex_block;
   const auto n = static_cast<std::uint32_t>(boundary_.vertices.size());
   done_blocks_.resize(n);
+  SplitBoxes split(tree);
   for (std::uint32_t q = 0; q < n; ++q) {
     const std::uint32_t v = backwards ? n - 1 - q : q;
-    if (block_unchanged(done_blocks_[v])) continue;
+    if (block_unchanged(done_blocks_[v], split)) continue;
     for (;;) {
       const std::uint32_t leaf = leaf_containing(boundary_.vertices[v]);
       const CellKey k = tree.cells()[leaf].key;

@@ -170,7 +170,10 @@ class FeatureTree {
     Point lo, hi;
   };
   std::vector<DoneBlock> done_blocks_;
-  bool block_unchanged(const DoneBlock& d) const;
+  // The cells split since a cell count, for block_unchanged: their boxes'
+  // union, as a first test before the boxes one by one.
+  struct SplitBoxes;
+  bool block_unchanged(const DoneBlock& d, SplitBoxes& split) const;
 };
 
 }  // namespace nicemesh::quadtree
