@@ -344,6 +344,8 @@ class RingBand {
   std::optional<BandResult> band_of(const Search& s, Point& uncertified);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
+  // Numbers the nodes that exist (has_node) densely, in slot order.
+  void compact_nodes(const std::vector<std::uint8_t>& has_node);
   // Square steps (see add_square_step): found on the cyclic staircase
   // before the upper points, which take their ray points; their moves are
   // added with the lower chain.
@@ -495,7 +497,7 @@ class RingBand {
   std::size_t start_ = 0;               // stair_[i] = stairs_.vertices[(start_ + i) % n]
   util::HugePageVector<std::int64_t> lo_, hi_;
   util::HugePageVector<std::vector<std::uint32_t>> reflex_near_;
-  std::vector<std::uint8_t> has_node_;  // per node: it exists (its slot is used; build_lower)
+  std::vector<std::uint32_t> vertex_node_;  // per staircase vertex (rotated index): its node
   // The program's table: one row of states (the node's window of upper
   // points) per lower node. A sweep writes only into the rows of the node it
   // is at and of the nodes up to max_jump_ ahead (lower moves go forward,
@@ -1091,6 +1093,7 @@ void RingBand::build_lower() {
     const std::size_t ri = (st.i + n - start) % n, rl = ri + (st.l - st.i);
     if (rl <= n) add_square_step(ri, rl, st, P, has_node);
   }
+  compact_nodes(has_node);
   // The moves into each node, in the order of (node, index) as before
   // (a counting sort by target).
   incoming_begin_.assign(lower_.size() + 1, 0);
@@ -1109,7 +1112,41 @@ void RingBand::build_lower() {
       mv.incoming = static_cast<std::int16_t>(i);
       incoming_[incoming_begin_[mv.to] + i] = {static_cast<std::uint32_t>(k), static_cast<std::uint16_t>(mi)};
     }
-  has_node_ = std::move(has_node);
+}
+
+// Nodes have kSlots slots per staircase vertex, so that the constructions
+// can name them while they are built, but only about one slot in five holds
+// one (a vertex, and the tents, pockets and square steps where they fit):
+// the windows, the program's rows and its back pointers are per node, so
+// the nodes are numbered densely. Slot order is kept, so every move still
+// goes forward and the program visits the nodes in the same order (the
+// bands are the same); the moves reach fewer nodes ahead, so the ring of
+// rows is shorter.
+void RingBand::compact_nodes(const std::vector<std::uint8_t>& has_node) {
+  std::vector<std::uint32_t> id(lower_.size(), std::numeric_limits<std::uint32_t>::max());
+  std::uint32_t count = 0;
+  for (std::size_t k = 0; k < lower_.size(); ++k)
+    if (has_node[k]) id[k] = count++;
+  util::HugePageVector<LowerNode> nodes(count);
+  util::HugePageVector<std::vector<LowerMove>> moves(count);
+  for (std::size_t k = 0; k < lower_.size(); ++k) {
+    if (!has_node[k]) {
+      if (!lower_moves_[k].empty())
+        throw MeshingError("internal: a lower move of the band leaves an empty slot", lower_[k].p);
+      continue;
+    }
+    for (LowerMove& mv : lower_moves_[k]) {
+      if (!has_node[mv.to])
+        throw MeshingError("internal: a lower move of the band ends in an empty slot", lower_[k].p);
+      mv.to = id[mv.to];
+    }
+    nodes[id[k]] = lower_[k];
+    moves[id[k]] = std::move(lower_moves_[k]);
+  }
+  vertex_node_.assign(stair_.size(), 0);
+  for (std::size_t i = 0; i < stair_.size(); ++i) vertex_node_[i] = id[kSlots * i];
+  lower_ = std::move(nodes);
+  lower_moves_ = std::move(moves);
 }
 
 void RingBand::build_windows() {
@@ -1125,7 +1162,6 @@ void RingBand::build_windows() {
     if (u.vertex >= 0 && u.fan < 0 && b_.reflex(static_cast<std::uint32_t>(u.vertex))) reflex_x.push_back(x);
   }
   for (std::size_t k = 0; k < lower_.size(); ++k) {
-    if (!has_node_[k]) continue;
     const double R = opt_.window * lower_[k].g;
     lo_[k] = std::lower_bound(ext.begin(), ext.end(), lower_[k].pos - R) - ext.begin();
     hi_[k] = (std::upper_bound(ext.begin(), ext.end(), lower_[k].pos + R) - ext.begin()) - 1;
@@ -1831,7 +1867,7 @@ std::optional<BandResult> RingBand::reconstruct(std::int64_t x0, Point& uncertif
           for (const Point& q : t) in_fill.insert(key_of(q));
       for (std::int32_t q = std::max(mv.notch, mv.notch_end); q >= mv.notch && mv.notch >= 0; --q)
         if (mv.fill < 0 || in_fill.count(key_of(stair_[static_cast<std::size_t>(q)].p)))
-          used_nodes.push_back(static_cast<std::uint32_t>(kSlots * static_cast<std::size_t>(q)));
+          used_nodes.push_back(vertex_node_[static_cast<std::size_t>(q)]);
       used_nodes.push_back(static_cast<std::uint32_t>(pk));
     }
     k = pk;
@@ -2148,7 +2184,9 @@ BandResult RingBand::run() {
     // nearest start reached, and the staircase vertex after it.
     solve(s.nearest_start, false);
     const std::size_t far = last_reached_;
-    const Point p = lower_[std::min((far / kSlots + 1) * kSlots, lower_.size() - 1)].p;
+    std::size_t next = far + 1;  // the staircase vertex after it
+    while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
+    const Point p = lower_[std::min(next, lower_.size() - 1)].p;
     throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
                            " past the staircase point " + format_point(lower_[far].p) + " (next " +
                            format_point(p) + ")",

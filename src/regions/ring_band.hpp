@@ -83,8 +83,9 @@ struct RingBandOptions {
   // spares more states. 26.5 is just below atan(1/2) = 26.57 degrees, the
   // smallest angle of the quadtree's 1:2 right triangles, which most bands
   // reach: on the 37 shared-data files of the CGAL table the band stage
-  // took 4.16 s instead of 4.59 (identical meshes); a bar above the bands'
-  // best costs a sweep that fails (27.5 or more: no gain there).
+  // takes 4.01 s instead of 4.23 (the sums of each file's best of 3;
+  // identical meshes); a bar above a ring's best costs a sweep that fails
+  // (27.5 degrees or more: no gain over 25).
   double early_bar_deg = 26.5;
   // Lean fans first: the program first runs without the ring points 12
   // degrees to either side of the nearby staircase vertices' directions at
