@@ -505,11 +505,12 @@ class RingBand {
   // ring of rows_ (a power of two above max_jump_) rows of max_row_ slots,
   // each row cleared when its node comes within max_jump_ and retired
   // (its back pointers and results kept) when the sweep is past it. On
-  // issue 3's 5,000-vertex disk the outer ring has 37.6 million states
-  // (2.7 million reached) in windows of up to 318 points and moves of up to
-  // 141 nodes: a ring of 256 rows instead of a table of 150 MB of values
-  // and as much of back pointers. Where the ring would not be smaller
-  // (rows_ 0), every node has its own row.
+  // issue 3's 5,000-vertex disk the outer ring's lean tier has 92,427 nodes
+  // and 22.9 million states in windows of up to 299 points, and moves of up
+  // to 29 nodes: a ring of 32 rows (256 while nodes were numbered by slot,
+  // compact_nodes) instead of a table of 91 MB of values and as much of
+  // back pointers. Where the ring would not be smaller (rows_ 0), every
+  // node has its own row.
   std::size_t rows_ = 0, max_row_ = 0, max_jump_ = 0, table_size_ = 0;
   util::HugePageVector<std::int64_t> row_start_;  // per node: the slot of its first state
   std::vector<float> value_;                      // per slot (solve)
