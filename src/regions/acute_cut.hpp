@@ -48,7 +48,7 @@ struct AcuteCut {
   double theta_deg = 0;      // the interior angle at v
 };
 
-// The pipeline (api.cpp) cuts the input vertices below this angle and
+// The pipeline (engine_stages.cpp) cuts the input vertices below this angle and
 // meshes them with the acute wedge (acute_wedge.hpp); the others get the
 // band's vertex fans (ring_band.hpp). With the ring band's square steps and the
 // clearance by slope, the general census meshes 601 of 611 cases with 40
@@ -92,7 +92,7 @@ constexpr double kCutAcuteBelowDeg = 68.0;
 // The widest wedges, from this angle up to kCutAcuteBelowDeg: their legs
 // are the shortest share of their edges (acute_cut.cpp, kWidestLegShare),
 // and the pipeline gives their cuts band leaves of one size along A B
-// (api.cpp; classify.hpp, wide_cut_segments), the others within a ratio
+// (engine_stages.cpp; classify.hpp, wide_cut_segments), the others within a ratio
 // of 2.
 constexpr double kWidestWedgeFromDeg = 63.0;
 

@@ -137,7 +137,7 @@ struct ClassifyOptions {
   double cut_base_size_ratio = 2.0;
   // The cuts of wide wedges (segment indices, also in cut_segments) take
   // wide_cut_base_size_ratio instead (1: every leaf on A B of one size).
-  // The pipeline lists the cuts of 63 degrees or more (api.cpp; see
+  // The pipeline lists the cuts of 63 degrees or more (engine_stages.cpp; see
   // Classifier::uneven_cut_base_leaves).
   std::vector<std::uint32_t> wide_cut_segments;
   double wide_cut_base_size_ratio = 1.0;

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -47,10 +46,14 @@ const std::vector<Domain>& fuzzed_domains() {
   return domains;
 }
 
-// The largest ratio of leaf sizes along any cut A B after classification,
-// with or without the rule (ClassifyOptions::cut_segments), the cuts of
-// wedges of wide_from_deg or more listed as wide (wide_cut_segments).
-double worst_cut_base_ratio(const Domain& d, bool with_rule, double wide_from_deg = 180) {
+// Which cut rule classify gets: none, the engine's options
+// (EngineStages::classify_options: ratio 2 along the cuts, 1 along the
+// wide ones) or those with every cut taking ratio 2.
+enum class CutRule { none, ratio_two, engine };
+
+// The largest ratio of leaf sizes along any cut A B after classification
+// under `rule`.
+double worst_cut_base_ratio(const Domain& d, CutRule rule) {
   const detail::ValidDomain vd = detail::validate(d);
   detail::EngineStages stages(vd, quadtree::RefineOptions{});
   stages.tree.refine();
@@ -58,10 +61,8 @@ double worst_cut_base_ratio(const Domain& d, bool with_rule, double wide_from_de
   const detail::Boundary& boundary = stages.boundary;
   quadtree::FeatureTree& tree = stages.tree;
   ClassifyOptions options;
-  if (with_rule) options.cut_segments = reduced.cut_segment;
-  for (std::size_t k = 0; with_rule && k < stages.cuts.size(); ++k)
-    if (stages.cuts[k].theta_deg >= wide_from_deg)
-      options.wide_cut_segments.push_back(reduced.cut_segment[k]);
+  if (rule != CutRule::none) options = stages.classify_options();
+  if (rule == CutRule::ratio_two) options.wide_cut_segments.clear();
   classify(tree, options);
   double worst = 0;
   for (const std::uint32_t s : reduced.cut_segment) {
@@ -84,15 +85,17 @@ double worst_cut_base_ratio(const Domain& d, bool with_rule, double wide_from_de
 TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
   for (const Domain& d : fuzzed_domains()) {
     // Without the rule the crawl's small cells meet coarse ones on A B.
-    const double without = worst_cut_base_ratio(d, false), with = worst_cut_base_ratio(d, true);
+    const double without = worst_cut_base_ratio(d, CutRule::none),
+                 with = worst_cut_base_ratio(d, CutRule::ratio_two);
     std::printf("leaf size ratio along the cuts: %g without the rule, %g with it\n", without, with);
     EXPECT_GE(without, 8.0);
     EXPECT_LE(with, 2.0);
   }
 }
 
-// The cuts of wide wedges get leaves of one size (api.cpp lists those of
-// 63 degrees or more): the census's off-grid box (GeneralCensus.
+// The cuts of wide wedges get leaves of one size (the engine's options,
+// EngineStages::classify_options, list those of 63 degrees or more): the
+// census's off-grid box (GeneralCensus.
 // ObtuseAndReflexVerticesOffTheGrid, theta 159, phi 44, offset (0.45,
 // 0.9)), whose corner of 67 degrees beside a nearly vertical edge had
 // leaves of two sizes along its cut and 21.93 degrees in the wedge (25.78
@@ -101,8 +104,8 @@ TEST(Classify, WideCutsGetLeavesOfOneSize) {
   std::vector<Point> ring = testsupport::vertex_case(159, 44);
   for (Point& p : ring) p = {p.x + 0.45, p.y + 0.9};
   const Domain d = Domain::from_rings({ring});
-  const double narrow_rule = worst_cut_base_ratio(d, true),
-               wide_rule = worst_cut_base_ratio(d, true, kWidestWedgeFromDeg);
+  const double narrow_rule = worst_cut_base_ratio(d, CutRule::ratio_two),
+               wide_rule = worst_cut_base_ratio(d, CutRule::engine);
   std::printf("leaf size ratio along the cuts: %g as a narrow cut, %g as a wide one\n", narrow_rule,
               wide_rule);
   EXPECT_EQ(narrow_rule, 2.0);

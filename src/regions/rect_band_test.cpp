@@ -266,7 +266,7 @@ TEST(RectBandCensus, WorstAnglesPerConstruction) {
   for (const Row& r : rows) {
     if (!r.engine) continue;
     EXPECT_EQ(r.w.failures, 0) << r.name;
-    // Stronger than G3 (c = 20, api.cpp kMinAngleGuarantee): the rectilinear
+    // Stronger than G3 (c = 20, engine_stages.hpp kMinAngleGuarantee): the rectilinear
     // constructions keep 25 degrees, which the README states for them.
     EXPECT_GE(r.w.angle, 25.0) << r.name << " at (" << r.w.where.x << ", " << r.w.where.y << ")";
   }

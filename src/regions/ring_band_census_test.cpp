@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "engine_stages.hpp"
 #include "support/census_domains.hpp"
 #include "support/mesh_verdict.hpp"
 
@@ -36,7 +37,7 @@ namespace nicemesh {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMinAngle = 20.0;  // api.cpp's kMinAngleGuarantee
+constexpr double kMinAngle = detail::kMinAngleGuarantee;
 // Meshed cases measured today (the target is all of them). The tooth
 // splits at corner neighbours (classify.cpp) cost two size-change cases
 // (181 before: theta 18 offset 0 and theta 44.5 offset 0.37 then kept

@@ -12,12 +12,14 @@
 #include <nicemesh/nicemesh.hpp>
 #include <numbers>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
 #include "engine_stages.hpp"
 #include "gen/general_gen.hpp"
+#include "geometry/point_key.hpp"
 #include "geometry/triangle_quality.hpp"
 #include "io/formats.hpp"
 #include "regions/acute_cut.hpp"
@@ -111,9 +113,10 @@ void expect_nice_mesh(const Domain& d) {
     smallest_input_angle = std::min(smallest_input_angle, b.interior_angle_deg(v));
   const Result r = mesh(d);
   EXPECT_EQ(
-      testsupport::mesh_problems(d, r, {std::min(20.0, smallest_input_angle) - 1e-7, 90.0 + 2e-7, false}),
+      testsupport::mesh_problems(
+          d, r, {std::min(detail::kMinAngleGuarantee, smallest_input_angle) - 1e-7, 90.0 + 2e-7, false}),
       "");
-  EXPECT_GE(r.report.min_steiner_angle_deg, 20.0);
+  EXPECT_GE(r.report.min_steiner_angle_deg, detail::kMinAngleGuarantee);
 }
 
 // A domain of the generated families (tests/gen/general_gen.hpp).
@@ -149,8 +152,8 @@ TEST(RingBandSquareStep, Spiral7005NeedsIt) {
   const Domain d = generated(testgen::general::Family::spiral, 7005, testgen::Transform::none);
   RingBandOptions without;
   without.square_steps = false;
-  EXPECT_LT(smallest_band_angle(d, without), 20.0);
-  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 20.0);
+  EXPECT_LT(smallest_band_angle(d, without), detail::kMinAngleGuarantee);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
   expect_nice_mesh(d);
 }
 
@@ -167,8 +170,8 @@ TEST(RingBandSquareStep, CapitalAMeshes) { expect_nice_mesh(capital_a()); }
 // isosceles, and every band angle is 20 or more.
 TEST(RingBandPartners, Star2124NeedsThem) {
   const Domain d = generated(testgen::general::Family::star_holes, 2124, testgen::Transform::none);
-  EXPECT_LT(smallest_band_angle(d, without_partners()), 20.0);
-  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), 20.0);
+  EXPECT_LT(smallest_band_angle(d, without_partners()), detail::kMinAngleGuarantee);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
   expect_nice_mesh(d);
 }
 
@@ -320,14 +323,23 @@ RingBandOptions without_lean_tier() {
   return options;
 }
 
-// The smallest angle of a band at its Steiner corners (the corners at input
-// vertices keep the input angle, which the program does not score).
-double smallest_steiner_angle(const Domain& d, const BandResult& band) {
+// The input vertices of d, to tell a band's Steiner corners from the
+// corners at input vertices (which keep the input angle, which the program
+// does not score).
+std::unordered_set<geometry::PointKey, geometry::PointKeyHash> input_vertices(const Domain& d) {
   const detail::Boundary b(detail::validate(d));
+  std::unordered_set<geometry::PointKey, geometry::PointKeyHash> keys;
+  for (const Point& p : b.vertices) keys.insert(geometry::key_of(p));
+  return keys;
+}
+
+// The smallest angle of a band at its Steiner corners.
+double smallest_steiner_angle(const std::unordered_set<geometry::PointKey, geometry::PointKeyHash>& input,
+                              const BandResult& band) {
   double smallest = 180;
   for (const auto& t : band.triangles)
     for (int q = 0; q < 3; ++q) {
-      if (std::find(b.vertices.begin(), b.vertices.end(), t[q]) != b.vertices.end()) continue;
+      if (input.count(geometry::key_of(t[q])) != 0) continue;
       smallest = std::min(smallest, geometry::angle_deg(t[q], t[(q + 1) % 3], t[(q + 2) % 3]));
     }
   return smallest;
@@ -352,11 +364,12 @@ TEST(RingBandBars, EarlyBarKeepsTheBands) {
     for (const Domain& d : domains) {
       const std::vector<BandResult> early = bands_and_wedges(d, tiers);
       const std::vector<BandResult> late = bands_and_wedges(d, no_early);
+      const auto input = input_vertices(d);
       ASSERT_EQ(early.size(), late.size());
       for (std::size_t r = 0; r < early.size(); ++r) {
         EXPECT_FALSE(early[r].triangles.empty()) << "ring " << r;
         EXPECT_EQ(early[r].triangles, late[r].triangles) << "ring " << r;
-        (smallest_steiner_angle(d, early[r]) > tiers.early_bar_deg ? above : below) += 1;
+        (smallest_steiner_angle(input, early[r]) > tiers.early_bar_deg ? above : below) += 1;
       }
     }
   }
