@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <nicemesh/nicemesh.hpp>
 #include <string>
+#include <vector>
 
 #include "domain/valid_domain.hpp"
 #include "io/formats.hpp"
@@ -49,7 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 1 && std::fwrite(data + 1, 1, size - 1, f) != size - 1) std::abort();
   std::fclose(f);
   try {
-    const nicemesh::Domain domain = nicemesh::io::read_domain(path);
+    // The first byte's higher values read the boundary alone (--boundary-only).
+    const nicemesh::io::ReadOptions options{(data[0] / kFormats) % 2 == 1};
+    std::vector<std::string> notes;
+    const nicemesh::Domain domain = nicemesh::io::read_domain(path, options, notes);
     (void)nicemesh::detail::validate(domain);
   } catch (const nicemesh::Error&) {
     // A typed error with the place: the contract.

@@ -293,6 +293,42 @@ TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
 }
 
+// --boundary-only: a CG:SHOP instance with interior points and a
+// constraint is refused without it (exit 1, the message names the option,
+// nothing written); with it the ring alone is meshed, the warnings say what
+// was left out (stderr and the JSON report), and `check` needs the same
+// option to read the domain the same way.
+TEST_F(CliTest, BoundaryOnlyMeshesTheRegionBoundaryAndSaysWhatItLeftOut) {
+  const fs::path input =
+      write_input("inst.json", R"({"points_x":[0,8,8,0,3,5],"points_y":[0,0,8,8,3,5],)"
+                               R"("region_boundary":[0,1,2,3],"additional_constraints":[[4,5]]})");
+  make_dir("out");
+  const RunResult refused = run({"mesh", input.string(), "-o", "out/inst"});
+  EXPECT_EQ(refused.exit_status, 1) << refused.err;
+  EXPECT_NE(refused.err.find("--boundary-only"), std::string::npos) << refused.err;
+  EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a refused run left files behind";
+
+  const RunResult meshed =
+      run({"mesh", input.string(), "-o", "out/inst", "--boundary-only", "-f", "json", "-q"});
+  ASSERT_EQ(meshed.exit_status, 0) << meshed.err;
+  EXPECT_NE(
+      meshed.err.find("warning: " + input.string() + ": left out the instance's 1 additional constraints"),
+      std::string::npos)
+      << meshed.err;
+  EXPECT_NE(meshed.err.find("left out 2 points on no segment (the first is point 4 (3, 3))"),
+            std::string::npos)
+      << meshed.err;
+  const std::string report = read_text(dir_ / "out/inst.json");
+  EXPECT_NE(report.find("left out 2 points on no segment"), std::string::npos) << report;
+  // The mesh's input vertices are the ring's four.
+  EXPECT_NE(read_text(dir_ / "out/inst.node").find("num_input_vertices 4"), std::string::npos);
+
+  const RunResult checked = run({"check", input.string(), "out/inst", "-b"});
+  EXPECT_EQ(checked.exit_status, 0) << checked.err;
+  EXPECT_NE(checked.out.find("\"valid\": true"), std::string::npos) << checked.out;
+  EXPECT_EQ(run({"check", input.string(), "out/inst"}).exit_status, 1);
+}
+
 TEST_F(CliTest, DefaultBaseIsInputStemInCurrentDirectory) {
   const fs::path input = write_input("L.poly", kLShapePoly);
   const fs::path work = make_dir("work");

@@ -57,15 +57,19 @@ std::string truncated(const std::string& s, std::size_t n) {
   return s.size() <= n ? s : s.substr(0, n) + "...";
 }
 
-TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
-  const fs::path data = fs::path(testdata::data_dir());
-  const fs::path index_file = data / "INDEX.csv";
-  if (!fs::exists(index_file)) GTEST_SKIP() << "no shared data at " << data.string();
+// The input files of INDEX.csv (not the solutions), with what to expect.
+std::vector<Entry> index_entries() {
   const std::vector<testdata::IndexRow> rows = testdata::read_index_rows();
-  ASSERT_GT(rows.size(), 0u);
+  if (rows.empty()) {
+    ADD_FAILURE() << "INDEX.csv has no rows";
+    return {};
+  }
   for (const char* name :
        {"collection", "file", "format", "vertices", "dangling_vertices", "segments", "category", "issues"})
-    ASSERT_TRUE(rows[0].count(name)) << "INDEX.csv has no column " << name;
+    if (!rows[0].count(name)) {
+      ADD_FAILURE() << "INDEX.csv has no column " << name;
+      return {};
+    }
   auto get = [](const testdata::IndexRow& row, const char* name) { return row.at(name); };
 
   std::vector<Entry> entries;
@@ -89,6 +93,14 @@ TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
       e.expect = Expect::defective;
     entries.push_back(e);
   }
+  return entries;
+}
+
+TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
+  const fs::path data = fs::path(testdata::data_dir());
+  const fs::path index_file = data / "INDEX.csv";
+  if (!fs::exists(index_file)) GTEST_SKIP() << "no shared data at " << data.string();
+  const std::vector<Entry> entries = index_entries();
   ASSERT_GT(entries.size(), 50u) << "INDEX.csv lists too few input files";
 
   const std::size_t max_vertices = [] {
@@ -214,6 +226,65 @@ TEST(SharedData, EveryCleanPolygonMeshesOrIsRefusedClearly) {
   // CG:SHOP simple polygons, mesh since the tooth rule covers axis-parallel
   // edges of rings with slanted ones).
   EXPECT_EQ(sum.refused, 0u);
+}
+
+// The clean files the default reading refuses as not supported yet (a
+// CG:SHOP instance's interior points and additional constraints, poly2tri
+// STEINER points, isolated points of a PSLG), read with --boundary-only's
+// io::ReadOptions: the rings alone mesh with a passing exact check. Issue 3
+// asks for "the CG:SHOP region boundaries" to mesh: every CG:SHOP instance
+// must. Files whose rings share vertices (interior segments) stay
+// unsupported: boundary-only leaves no segment out.
+TEST(SharedData, BoundaryOnlyMeshesTheRingsOfEveryUnsupportedFile) {
+  const fs::path data = fs::path(testdata::data_dir());
+  if (!fs::exists(data / "INDEX.csv")) GTEST_SKIP() << "no shared data at " << data.string();
+  std::size_t meshed = 0, cgshop = 0, cgshop_meshed = 0, still_unsupported = 0;
+  std::vector<std::string> left;
+  const auto t_all = std::chrono::steady_clock::now();
+  for (const Entry& e : index_entries()) {
+    if (e.expect == Expect::defective) continue;
+    const std::string path = (data / e.collection / e.file).string();
+    try {
+      const nicemesh::Domain domain = nicemesh::io::read_domain(path);
+      nicemesh::mesh(domain);
+      continue;  // read and meshed (or refused by the engine) as it is: not this test's
+    } catch (const nicemesh::UnsupportedError&) {
+    } catch (const std::exception&) {
+      continue;
+    }
+    const bool is_cgshop = e.collection.rfind("cgshop2025", 0) == 0;
+    cgshop += is_cgshop;
+    const std::string what = e.collection + "/" + e.file;
+    try {
+      std::vector<std::string> notes;
+      const nicemesh::Domain domain = nicemesh::io::read_domain(path, {true}, notes);
+      const nicemesh::Result r = nicemesh::mesh(domain);
+      EXPECT_FALSE(notes.empty()) << what << ": nothing left out, yet the default reading was refused";
+      const nicemesh::CheckReport c = nicemesh::check(domain, r.mesh);
+      EXPECT_TRUE(c.ok()) << what << ": the mesh fails the check"
+                          << (c.problems.empty() ? "" : ": " + c.problems.front());
+      EXPECT_GE(r.report.min_steiner_angle_deg, 20.0) << what;
+      if (c.ok()) {
+        ++meshed;
+        cgshop_meshed += is_cgshop;
+      }
+    } catch (const nicemesh::UnsupportedError& err) {
+      ++still_unsupported;
+      left.push_back(what + ": " + truncated(err.what(), 140));
+      EXPECT_FALSE(is_cgshop) << what << ": " << err.what();
+    } catch (const std::exception& err) {
+      ADD_FAILURE() << what << ": " << err.what();
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  std::printf("boundary only: %zu meshed (%zu of %zu CG:SHOP instances), %zu still unsupported, %.2f s\n",
+              meshed, cgshop_meshed, cgshop, still_unsupported, seconds);
+  for (const auto& line : left) std::printf("  %s\n", line.c_str());
+  EXPECT_EQ(cgshop_meshed, cgshop);
+  // The 69 CG:SHOP instances with interior points or constraints and the
+  // others of the 74 of the tally above (README "What works today").
+  EXPECT_GE(cgshop, 69u);
+  EXPECT_GE(meshed, 71u);
 }
 
 }  // namespace

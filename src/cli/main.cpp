@@ -1,7 +1,7 @@
 // The `nicemesh` command-line tool.
 //
-//   nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H] [--quiet]
-//   nicemesh check DOMAIN BASE
+//   nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H] [--boundary-only] [--quiet]
+//   nicemesh check DOMAIN BASE [--boundary-only]
 //
 // Exit status: 0 meshed (or check passed), 1 could not mesh (MeshingError,
 // UnsupportedError, internal error) or the checked mesh fails, 2 bad input or
@@ -50,8 +50,9 @@ constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
 
 constexpr const char* kUsage = R"(usage:
-  nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H] [--quiet]
-  nicemesh check DOMAIN BASE
+  nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H]
+                  [--boundary-only] [--quiet]
+  nicemesh check DOMAIN BASE [--boundary-only]
   nicemesh --help | --version
 
 Meshes the polygonal domain INPUT into a nice triangulation: every angle at
@@ -74,11 +75,17 @@ mesh options:
                       report), all (every one of them)
   -a, --max-area A    upper bound on triangle areas (positive number)
   -s, --max-size H    upper bound on edge lengths (positive number)
+  -b, --boundary-only mesh the rings alone: leave out points that lie on no
+                      segment (a CG:SHOP instance's interior points, poly2tri
+                      STEINER points) and CG:SHOP additional_constraints, with
+                      a warning for each kind; they are not in the mesh.
+                      Without it such input is refused as not supported yet
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if
 present), checks it exactly (conforming cover of the domain, non-obtuse) and
-prints the report as JSON on stdout.
+prints the report as JSON on stdout. --boundary-only reads DOMAIN as mesh
+does with it.
 
 Nothing is written unless the whole run succeeds. Messages go to stderr.
 
@@ -116,6 +123,7 @@ struct MeshArgs {
   std::optional<std::string> output;
   OutputKinds kinds;
   nicemesh::Options options;
+  nicemesh::io::ReadOptions read;
   bool quiet = false;
 };
 
@@ -203,6 +211,8 @@ MeshArgs parse_mesh_args(const std::vector<std::string>& args) {
       parsed.options.max_size = parse_positive("--max-size", value());
     } else if ((name == "-q" || name == "--quiet") && !inline_value) {
       parsed.quiet = true;
+    } else if ((name == "-b" || name == "--boundary-only") && !inline_value) {
+      parsed.read.boundary_only = true;
     } else {
       throw UsageError("unknown option '" + args[i] + "'");
     }
@@ -350,7 +360,9 @@ int run_mesh(const MeshArgs& args) {
   require_readable(args.input);
   outputs.check_not_overwriting(args.input);
 
-  const nicemesh::Domain domain = nicemesh::io::read_domain(args.input);
+  std::vector<std::string> notes;
+  const nicemesh::Domain domain = nicemesh::io::read_domain(args.input, args.read, notes);
+  for (const std::string& note : notes) print_error("warning: " + note);
 
   const auto start = std::chrono::steady_clock::now();
   nicemesh::Result result;
@@ -365,6 +377,8 @@ int run_mesh(const MeshArgs& args) {
     throw nicemesh::MeshingError(args.input + ": " + e.what(), e.where());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // What the reader left out goes into the report's warnings (BASE.json) too.
+  result.report.warnings.insert(result.report.warnings.begin(), notes.begin(), notes.end());
 
   try {
     nicemesh::io::write_triangle(outputs.temp_base(), result.mesh);
@@ -380,7 +394,9 @@ int run_mesh(const MeshArgs& args) {
   }
   outputs.commit();
 
-  for (const std::string& warning : result.report.warnings) print_error("warning: " + warning);
+  // The reader's notes were printed already, before meshing.
+  for (std::size_t w = notes.size(); w < result.report.warnings.size(); ++w)
+    print_error("warning: " + result.report.warnings[w]);
   if (!args.quiet) {
     const std::size_t holes = count_holes(domain);
     std::cerr << "nicemesh: " << args.input << ": " << domain.points.size() << " vertices, " << holes
@@ -394,7 +410,12 @@ int run_mesh(const MeshArgs& args) {
 
 int run_check(const std::vector<std::string>& args) {
   std::vector<std::string> positionals;
+  nicemesh::io::ReadOptions read;
   for (const std::string& arg : args) {
+    if (arg == "-b" || arg == "--boundary-only") {
+      read.boundary_only = true;
+      continue;
+    }
     if (!arg.empty() && arg[0] == '-' && arg != "-") throw UsageError("check: unknown option '" + arg + "'");
     positionals.push_back(arg);
   }
@@ -404,7 +425,9 @@ int run_check(const std::vector<std::string>& args) {
   require_readable(domain_path);
   require_readable(base + ".node");
   require_readable(base + ".ele");
-  const nicemesh::Domain domain = nicemesh::io::read_domain(domain_path);
+  std::vector<std::string> notes;
+  const nicemesh::Domain domain = nicemesh::io::read_domain(domain_path, read, notes);
+  for (const std::string& note : notes) print_error("warning: " + note);
   const nicemesh::Mesh mesh = nicemesh::io::read_triangle_mesh(base);
   const nicemesh::CheckReport report = nicemesh::check(domain, mesh);
   const nlohmann::ordered_json json = {

@@ -16,6 +16,25 @@ namespace nicemesh::io {
 // additional_constraints).
 Domain read_domain(const std::string& path);
 
+// What read_domain may leave out.
+struct ReadOptions {
+  // The boundary alone (the CLI's --boundary-only): points that lie on no
+  // segment (a CG:SHOP instance's points inside or outside its region
+  // boundary, poly2tri STEINER points, isolated points of a PSLG) and a
+  // CG:SHOP instance's additional_constraints are left out, and each kind
+  // left out is named in a note. The mesh then has none of them as vertices
+  // or edges (so it is no CG:SHOP solution). Off (the default), they are
+  // UnsupportedError: the engine cannot make them mesh vertices or edges
+  // yet. Points on a segment that is not theirs stay (validation rejects
+  // them as T-junctions), as do interior segments of a PSLG.
+  bool boundary_only = false;
+};
+
+// read_domain with options; `notes` gets one line per kind of thing left
+// out (empty if nothing was), each naming the file, for the caller to show
+// as warnings.
+Domain read_domain(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes);
+
 // Every writer writes to exactly the path given (the CLI takes care of
 // temporary names and renaming). Coordinates are written with 17
 // significant digits so that they read back bit-for-bit.

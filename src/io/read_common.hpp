@@ -6,11 +6,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
-
-#include "geometry/format.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "geometry/format.hpp"
+#include "io/formats.hpp"
 
 namespace nicemesh::io::detail {
 
@@ -49,8 +50,13 @@ std::uint32_t parse_count(std::string_view token, const std::string& file, std::
 
 // Readers of the individual formats.
 Domain read_triangle(const std::string& path);  // .poly and .node
-Domain read_json(const std::string& path);      // CG:SHOP, GeoJSON, earcut rings
-Domain read_poly2tri(const std::string& path);  // .dat
+// CG:SHOP, GeoJSON, earcut rings. With options.boundary_only a CG:SHOP
+// instance's additional constraints are left out (and noted) and its points
+// off the region boundary are left in the domain unused, for read_domain's
+// boundary-only pass to drop.
+Domain read_json(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes);
+// .dat; with options.boundary_only the STEINER section is left out (noted).
+Domain read_poly2tri(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes);
 Domain read_jigsaw(const std::string& path);    // .msh
 Domain read_cdt(const std::string& path);       // .txt
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <string>
 
+#include "geometry/predicates.hpp"
 #include "io/formats.hpp"
 #include "io/read_common.hpp"
 
@@ -34,7 +35,7 @@ std::size_t last_line_number(const std::vector<TextLine>& lines) {
 
 }  // namespace
 
-Domain read_poly2tri(const std::string& path) {
+Domain read_poly2tri(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes) {
   const std::string text = read_file_text(path);
   const std::vector<TextLine> lines = split_lines(text, '\0', "", /*keep_empty=*/true);
   std::vector<std::vector<Point>> rings(1);
@@ -73,10 +74,15 @@ Domain read_poly2tri(const std::string& path) {
       fail(path, 0,
            "hole " + std::to_string(r - 1) + " (HOLE section " + std::to_string(r) + ") has no vertices");
   }
-  if (!steiner.empty()) {
+  if (!steiner.empty() && options.boundary_only) {
+    notes.push_back(path + ":" + std::to_string(steiner.front().first) + ": left out " +
+                    std::to_string(steiner.size()) + " Steiner (interior) points, the first at " +
+                    format_point(steiner.front().second) + " (--boundary-only)");
+  } else if (!steiner.empty()) {
     throw UnsupportedError(path + ":" + std::to_string(steiner.front().first) + ": " +
                            std::to_string(steiner.size()) + " Steiner (interior) points, the first at " +
-                           format_point(steiner.front().second) + "; interior points not supported yet");
+                           format_point(steiner.front().second) +
+                           "; interior points not supported yet (--boundary-only meshes the rings alone)");
   }
   return Domain::from_rings(rings);
 }
@@ -217,19 +223,85 @@ Domain read_cdt(const std::string& path) {
   return domain;
 }
 
-}  // namespace detail
+namespace {
 
-Domain read_domain(const std::string& path) {
-  const std::string ext = detail::extension_of(path);
-  if (ext == ".poly" || ext == ".node") return detail::read_triangle(path);
-  if (ext == ".json" || ext == ".geojson") return detail::read_json(path);
-  if (ext == ".dat") return detail::read_poly2tri(path);
-  if (ext == ".msh") return detail::read_jigsaw(path);
-  if (ext == ".txt") return detail::read_cdt(path);
+Domain read_any(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes) {
+  const std::string ext = extension_of(path);
+  if (ext == ".poly" || ext == ".node") return read_triangle(path);
+  if (ext == ".json" || ext == ".geojson") return read_json(path, options, notes);
+  if (ext == ".dat") return read_poly2tri(path, options, notes);
+  if (ext == ".msh") return read_jigsaw(path);
+  if (ext == ".txt") return read_cdt(path);
   throw InputError(path + ": unknown input format" +
                    (ext.empty() ? " (no file extension)" : " '" + ext + "'") +
                    "; supported: .poly/.node (Triangle), .json/.geojson (CG:SHOP, GeoJSON, earcut rings), "
                    ".dat (poly2tri), .msh (JIGSAW), .txt (CDT)");
+}
+
+// Boundary only: drops the points that no segment has as an endpoint or
+// passes through (exact test), renumbering the rest in order. A point on a
+// segment that does not end there stays: validation rejects that as a
+// T-junction, a defect rather than an interior point.
+void drop_points_on_no_segment(const std::string& path, Domain& domain, std::vector<std::string>& notes) {
+  const std::size_t n = domain.points.size();
+  std::vector<std::uint8_t> keep(n, 0);
+  for (const Segment& s : domain.segments) {
+    if (s.a < n) keep[s.a] = 1;
+    if (s.b < n) keep[s.b] = 1;
+  }
+  std::vector<std::uint32_t> unused;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!keep[v]) unused.push_back(v);
+  if (unused.empty()) return;
+  for (std::uint32_t v : unused) {
+    const Point& p = domain.points[v];
+    for (const Segment& s : domain.segments) {
+      if (s.a >= n || s.b >= n) continue;  // validation names a bad index
+      const Point &a = domain.points[s.a], &b = domain.points[s.b];
+      if (p.x < std::min(a.x, b.x) || p.x > std::max(a.x, b.x) || p.y < std::min(a.y, b.y) ||
+          p.y > std::max(a.y, b.y))
+        continue;
+      if (geometry::on_segment(p, a, b)) {
+        keep[v] = 1;
+        break;
+      }
+    }
+  }
+  std::size_t dropped = 0;
+  std::uint32_t first = 0;
+  std::vector<std::uint32_t> index(n, 0);
+  std::vector<Point> points;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (!keep[v]) {
+      if (dropped++ == 0) first = v;
+      continue;
+    }
+    index[v] = static_cast<std::uint32_t>(points.size());
+    points.push_back(domain.points[v]);
+  }
+  if (dropped == 0) return;
+  notes.push_back(path + ": left out " + std::to_string(dropped) + (dropped == 1 ? " point" : " points") +
+                  " on no segment (the first is point " + std::to_string(first) + " " +
+                  format_point(domain.points[first]) + ") (--boundary-only)");
+  for (Segment& s : domain.segments) {
+    if (s.a < n) s.a = index[s.a];
+    if (s.b < n) s.b = index[s.b];
+  }
+  domain.points = std::move(points);
+}
+
+}  // namespace
+}  // namespace detail
+
+Domain read_domain(const std::string& path) {
+  std::vector<std::string> notes;
+  return read_domain(path, ReadOptions{}, notes);
+}
+
+Domain read_domain(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes) {
+  Domain domain = detail::read_any(path, options, notes);
+  if (options.boundary_only) detail::drop_points_on_no_segment(path, domain, notes);
+  return domain;
 }
 
 }  // namespace nicemesh::io

@@ -125,7 +125,8 @@ std::uint32_t index_at(const std::string& file, const json& value, const std::st
   return static_cast<std::uint32_t>(index);
 }
 
-Domain read_cgshop(const std::string& file, const json& object) {
+Domain read_cgshop(const std::string& file, const json& object, const ReadOptions& options,
+                   std::vector<std::string>& notes) {
   const json& xs = array_member(file, object, "points_x", "");
   const json& ys = array_member(file, object, "points_y", "");
   if (xs.size() != ys.size()) {
@@ -158,9 +159,13 @@ Domain read_cgshop(const std::string& file, const json& object) {
       index_at(file, constraints[k][0], at + "/0", domain.points.size());
       index_at(file, constraints[k][1], at + "/1", domain.points.size());
     }
-    if (!constraints.empty()) {
+    if (!constraints.empty() && options.boundary_only) {
+      notes.push_back(file + ": left out the instance's " + std::to_string(constraints.size()) +
+                      " additional constraints (--boundary-only)");
+    } else if (!constraints.empty()) {
       throw UnsupportedError(file + ": the instance has " + std::to_string(constraints.size()) +
-                             " additional constraints; interior constraints are not supported yet");
+                             " additional constraints; interior constraints are not supported yet "
+                             "(--boundary-only meshes the region boundary alone)");
     }
   }
 
@@ -184,12 +189,14 @@ Domain read_cgshop(const std::string& file, const json& object) {
     }
     if (!placed) interior.push_back(i);
   }
-  if (!interior.empty()) {
+  // Boundary only: they stay unused, and read_domain drops them.
+  if (!interior.empty() && !options.boundary_only) {
     const Point& p = domain.points[interior.front()];
     throw UnsupportedError(file + ": " + std::to_string(interior.size()) +
                            " points lie strictly inside or outside the region boundary (the first is point " +
                            std::to_string(interior.front()) + " " + format_point(p) +
-                           "); interior points not supported yet");
+                           "); interior points not supported yet (--boundary-only meshes the region "
+                           "boundary alone)");
   }
   std::vector<std::uint32_t> full_ring;
   for (std::size_t k = 0; k < n; ++k) {
@@ -213,7 +220,7 @@ Domain read_cgshop(const std::string& file, const json& object) {
 
 }  // namespace
 
-Domain read_json(const std::string& path) {
+Domain read_json(const std::string& path, const ReadOptions& options, std::vector<std::string>& notes) {
   const std::string text = read_file_text(path);
   if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c) != 0; })) {
     fail(path, 0, "the file is empty");
@@ -243,7 +250,7 @@ Domain read_json(const std::string& path) {
     fail_at(path, "", "expected a JSON object or array, found " + type_name(document));
   }
   if (document.contains("points_x") || document.contains("region_boundary"))
-    return read_cgshop(path, document);
+    return read_cgshop(path, document, options, notes);
   if (document.contains("type")) {
     std::vector<std::vector<std::vector<Point>>> polygons;
     read_geojson(path, document, "", polygons);

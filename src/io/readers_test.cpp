@@ -415,6 +415,61 @@ TEST_F(ReaderFiles, CgshopInsertsPointsOnBoundaryEdges) {
   }
 }
 
+// --boundary-only: what the engine cannot mesh yet is left out, named in a
+// note; what is a defect (a point on a segment it does not end) stays for
+// validation to reject.
+TEST_F(ReaderFiles, BoundaryOnlyLeavesOutInteriorPointsAndConstraints) {
+  const ReadOptions boundary_only{true};
+  // Square with point 4 on edge 0-1 (a ring vertex), points 5 and 6 inside
+  // and outside, and a constraint.
+  const std::string path =
+      write("b.json", R"({"points_x":[0,4,4,0,2,1,9],"points_y":[0,0,4,4,0,1,9],"region_boundary":[0,1,2,3],)"
+                      R"("additional_constraints":[[0,5],[5,6]]})");
+  EXPECT_THROW(read_domain(path), UnsupportedError);
+  std::vector<std::string> notes;
+  const Domain d = read_domain(path, boundary_only, notes);
+  ASSERT_EQ(d.points.size(), 5u);  // 0-4, renumbered in order
+  EXPECT_EQ(d.points[4].x, 2);
+  EXPECT_EQ(d.points[4].y, 0);
+  ASSERT_EQ(d.segments.size(), 5u);
+  for (const Segment& s : d.segments) {
+    EXPECT_LT(s.a, 5u);
+    EXPECT_LT(s.b, 5u);
+  }
+  EXPECT_NO_THROW(detail::validate(d));
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("2 additional constraints"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[1].find("left out 2 points on no segment (the first is point 5 (1, 1))"), std::string::npos)
+      << notes[1];
+
+  // Nothing to leave out: no notes, the same domain.
+  notes.clear();
+  const std::string plain = write("p.json", R"([[[0,0],[4,0],[4,4],[0,4]]])");
+  EXPECT_EQ(read_domain(plain, boundary_only, notes).points.size(), 4u);
+  EXPECT_TRUE(notes.empty());
+
+  // poly2tri STEINER points.
+  notes.clear();
+  const Domain s = read_domain(write("s.dat", "0 0\n10 0\n10 10\nSTEINER\n2 2\n3 2\n"), boundary_only, notes);
+  EXPECT_EQ(s.points.size(), 3u);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("s.dat:5: left out 2 Steiner"), std::string::npos) << notes[0];
+
+  // An isolated point of a PSLG (CDT .txt) goes; a point on a segment it
+  // does not end (a T-junction) stays, and validation rejects it.
+  notes.clear();
+  const Domain c =
+      read_domain(write("c.txt", "4 3\n0 0\n4 0\n0 4\n1 1\n0 1\n1 2\n2 0\n"), boundary_only, notes);
+  EXPECT_EQ(c.points.size(), 3u);
+  EXPECT_EQ(notes.size(), 1u);
+  notes.clear();
+  const Domain t =
+      read_domain(write("t.txt", "4 3\n0 0\n4 0\n0 4\n2 0\n0 1\n1 2\n2 0\n"), boundary_only, notes);
+  EXPECT_EQ(t.points.size(), 4u);
+  EXPECT_TRUE(notes.empty());
+  EXPECT_THROW(detail::validate(t), InputError);
+}
+
 TEST_F(ReaderFiles, GeoJsonVariants) {
   const std::string polygon =
       write("a.geojson", R"({"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":)"
