@@ -2,13 +2,16 @@
 // (CGAL::refine_Delaunay_mesh_2 on a Constrained_Delaunay_triangulation_2)
 // on the inputs nicemesh supports today, rectilinear domains with holes.
 //
-//   nicemesh_cgal_compare [FILE ...]       size comparison, default options
+//   nicemesh_cgal_compare [--boundary-only] [FILE ...]
+//                                          size comparison, default options
 //   nicemesh_cgal_compare --speed [--runs N] [--target T] [--domain NAME]
 //                                          throughput on the holes20 domain
 //                                          (or disk5000, holes20-integer)
 //
 // Size mode: every file is read with nicemesh's own reader
-// (nicemesh::io::read_domain, as the CLI does) and meshed by
+// (nicemesh::io::read_domain, as the CLI does; --boundary-only as the CLI's
+// option: interior points and CG:SHOP constraints left out, for both
+// meshers) and meshed by
 // nicemesh::mesh(domain, {}) and by CGAL with
 // Delaunay_mesh_size_criteria_2(0.125, 0): the aspect bound
 // B = 1/(4 sin^2 theta) = 0.125 is CGAL's default, theta ~ 20.7 degrees, and
@@ -244,7 +247,7 @@ std::string angles(const MeshStats& s) {
   return buf;
 }
 
-int run_sizes(std::vector<std::string> files) {
+int run_sizes(std::vector<std::string> files, const nicemesh::io::ReadOptions& read) {
   if (files.empty()) files = default_inputs();
   if (files.empty()) {
     std::fprintf(stderr, "nicemesh_cgal_compare: no input files (none given, none found by default)\n");
@@ -265,7 +268,8 @@ int run_sizes(std::vector<std::string> files) {
     const std::string name = std::filesystem::path(file).filename().string();
     nicemesh::Domain domain;
     try {
-      domain = nicemesh::io::read_domain(file);
+      std::vector<std::string> notes;
+      domain = nicemesh::io::read_domain(file, read, notes);
     } catch (const std::exception& e) {
       std::printf("| %s | - | read failed | - | - | - | - | - | - |\n", name.c_str());
       failures.push_back(name + ": read: " + e.what());
@@ -406,10 +410,11 @@ int run_speed(int runs, std::size_t target, const std::string& name) {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: nicemesh_cgal_compare [FILE ...]\n"
+               "usage: nicemesh_cgal_compare [--boundary-only] [FILE ...]\n"
                "       nicemesh_cgal_compare --speed [--runs N] [--target TRIANGLES] [--domain NAME]\n"
                "  FILE ...: meshed by nicemesh (default options) and CGAL (aspect bound 0.125, no size\n"
                "  bound); default: the rectilinear CG:SHOP 2025 instances (*ortho*) and examples/*.poly.\n"
+               "  --boundary-only: read the FILEs as nicemesh --boundary-only does (the rings alone).\n"
                "  --speed: the holes20 benchmark domain at the nicemesh_bench size bound H (>= 1e6\n"
                "  triangles by default), CGAL with the same edge-length bound H; --domain picks another\n"
                "  of nicemesh_bench's domains (holes20-integer, disk5000).\n");
@@ -423,10 +428,13 @@ int main(int argc, char** argv) {
   int runs = 3;
   std::size_t target = 1000000;
   std::vector<std::string> files;
+  nicemesh::io::ReadOptions read;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--speed") {
       speed = true;
+    } else if (arg == "--boundary-only") {
+      read.boundary_only = true;
     } else if (arg == "--domain" && i + 1 < argc) {
       domain_name = argv[++i];
     } else if (arg == "--runs" && i + 1 < argc) {
@@ -452,7 +460,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return speed ? run_speed(runs, target, domain_name) : run_sizes(files);
+    return speed ? run_speed(runs, target, domain_name) : run_sizes(files, read);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "nicemesh_cgal_compare: %s\n", e.what());
     return 1;
