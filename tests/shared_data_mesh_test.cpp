@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "domain/valid_domain.hpp"
 #include "io/formats.hpp"
 #include "support/index_csv.hpp"
 
@@ -245,9 +246,9 @@ TEST(SharedData, BoundaryOnlyMeshesTheRingsOfEveryUnsupportedFile) {
     if (e.expect == Expect::defective) continue;
     const std::string path = (data / e.collection / e.file).string();
     try {
-      const nicemesh::Domain domain = nicemesh::io::read_domain(path);
-      nicemesh::mesh(domain);
-      continue;  // read and meshed (or refused by the engine) as it is: not this test's
+      // Reading and validation are where input is found unsupported.
+      (void)nicemesh::detail::validate(nicemesh::io::read_domain(path));
+      continue;  // supported as it is: not this test's
     } catch (const nicemesh::UnsupportedError&) {
     } catch (const std::exception&) {
       continue;
