@@ -410,9 +410,9 @@ class Validator {
       if (canon_[v] == v && owner_ring_[v] == kNone && count++ == 0) first = v;
     }
     if (count > 0) {
-      throw UnsupportedError(std::to_string(count) + " point" + (count > 1 ? "s lie" : " lies") +
-                             " on no ring (the first is " + vtx(first) +
-                             "); interior points not supported yet");
+      throw UnsupportedError(
+          std::to_string(count) + " point" + (count > 1 ? "s lie" : " lies") + " on no ring (the first is " +
+          vtx(first) + "); interior points not supported yet (the CLI's --boundary-only leaves them out)");
     }
   }
 
@@ -543,9 +543,10 @@ class Validator {
     for (std::uint32_t v : used_vertices())
       if (degree_[v] == 0) isolated.push_back(v);
     if (!isolated.empty()) {
-      throw UnsupportedError(std::to_string(isolated.size()) + " point" +
-                             (isolated.size() > 1 ? "s lie" : " lies") + " on no segment (the first is " +
-                             vtx(isolated.front()) + "); interior points not supported yet");
+      throw UnsupportedError(
+          std::to_string(isolated.size()) + " point" + (isolated.size() > 1 ? "s lie" : " lies") +
+          " on no segment (the first is " + vtx(isolated.front()) +
+          "); interior points not supported yet (the CLI's --boundary-only leaves them out)");
     }
   }
 
