@@ -270,6 +270,7 @@ int run_sizes(std::vector<std::string> files, const nicemesh::io::ReadOptions& r
     try {
       std::vector<std::string> notes;
       domain = nicemesh::io::read_domain(file, read, notes);
+      for (const std::string& note : notes) std::fprintf(stderr, "note: %s\n", note.c_str());
     } catch (const std::exception& e) {
       std::printf("| %s | - | read failed | - | - | - | - | - | - |\n", name.c_str());
       failures.push_back(name + ": read: " + e.what());

@@ -244,35 +244,23 @@ Domain read_any(const std::string& path, const ReadOptions& options, std::vector
 // T-junction, a defect rather than an interior point.
 void drop_points_on_no_segment(const std::string& path, Domain& domain, std::vector<std::string>& notes) {
   const std::size_t n = domain.points.size();
-  std::vector<std::uint8_t> keep(n, 0);
+  std::vector<std::uint8_t> used(n, 0);
   for (const Segment& s : domain.segments) {
-    if (s.a < n) keep[s.a] = 1;
-    if (s.b < n) keep[s.b] = 1;
+    if (s.a < n) used[s.a] = 1;
+    if (s.b < n) used[s.b] = 1;
   }
-  std::vector<std::uint32_t> unused;
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (!keep[v]) unused.push_back(v);
-  if (unused.empty()) return;
-  for (std::uint32_t v : unused) {
-    const Point& p = domain.points[v];
-    for (const Segment& s : domain.segments) {
-      if (s.a >= n || s.b >= n) continue;  // validation names a bad index
-      const Point &a = domain.points[s.a], &b = domain.points[s.b];
-      if (p.x < std::min(a.x, b.x) || p.x > std::max(a.x, b.x) || p.y < std::min(a.y, b.y) ||
-          p.y > std::max(a.y, b.y))
-        continue;
-      if (geometry::on_segment(p, a, b)) {
-        keep[v] = 1;
-        break;
-      }
-    }
-  }
+  // Validation names a segment's bad index; such segments pass no point.
+  auto on_some_segment = [&](const Point& p) {
+    return std::any_of(domain.segments.begin(), domain.segments.end(), [&](const Segment& s) {
+      return s.a < n && s.b < n && geometry::on_segment(p, domain.points[s.a], domain.points[s.b]);
+    });
+  };
   std::size_t dropped = 0;
   std::uint32_t first = 0;
   std::vector<std::uint32_t> index(n, 0);
   std::vector<Point> points;
   for (std::uint32_t v = 0; v < n; ++v) {
-    if (!keep[v]) {
+    if (!used[v] && !on_some_segment(domain.points[v])) {
       if (dropped++ == 0) first = v;
       continue;
     }
