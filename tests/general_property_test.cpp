@@ -456,6 +456,13 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // degrees (acute_cut.hpp, kCutAcuteBelowDeg): its vertex of 63.26
   // degrees, three cells from a staircase wall, had no band before.
   cases.push_back({Family::star_holes, 3222});
+  // Near-collinear 3606, spiral 3529 (offset by 1e6) and slit 4024 (offset
+  // by 1e6) of the fresh set and spike 5007 of the 1,000-run need the dense
+  // fans (ring_band.hpp, dense_fans_below_deg; before, angles of 17.8,
+  // 15.6, 18.3 and 17.1 degrees).
+  cases.insert(
+      cases.end(),
+      {{Family::near_collinear, 3606}, {Family::spiral, 3529}, {Family::slit, 4024}, {Family::spike, 5007}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -132,6 +132,12 @@ float triangle_score(const Point& a, const Point& b, const Point& c, int skip = 
   return score;
 }
 
+// The score of an angle of `deg` degrees (see triangle_score), as a bar of
+// the program: none (kUnreached) for 0.
+float bar_of(double deg) {
+  return deg > 0 ? static_cast<float>(std::pow(std::sin(deg * (kPi / 180)), 2)) : kUnreached;
+}
+
 // Bounding box of a block of consecutive upper points (see rejects_all).
 struct PointBox {
   double x0, y0, x1, y1;
@@ -309,6 +315,9 @@ class RingBand {
   // Does the lean tier leave out ring points (a vertex that gets a fan
   // lies within opt_.lean_fans_within_deg of straight)?
   bool has_lean_fans() const;
+  // Does some vertex of the ring get a fan (so that the dense tier has rays
+  // to add)?
+  bool has_fans() const;
   bool gets_fan(double theta) const {
     const bool cuttable = theta < 90.0 + geometry::kRightAngleToleranceDeg;
     return (theta > opt_.fan_above && !cuttable) || (cuttable && theta > opt_.fan_acute_above);
@@ -454,8 +463,9 @@ class RingBand {
   std::vector<std::int32_t> order_of_edge_;
   double S_ = 0;
 
-  // The tier of run: the lean fans (see RingBandOptions::lean_fans_within_deg).
-  bool lean_ = false;
+  // The tier of run: the lean fans (see RingBandOptions::lean_fans_within_deg)
+  // or the dense ones (RingBandOptions::dense_fans_below_deg).
+  bool lean_ = false, dense_ = false;
   // prepare_upper's wanted points and isosceles partners, per ring edge.
   std::vector<std::vector<EdgeCandidate>> candidates_, partners_;
   util::HugePageVector<UpperPoint> upper_;
@@ -727,6 +737,11 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   const int k1 = std::max(k0 + 2, static_cast<int>(std::ceil(theta / 40.0)));
   for (int div = k0; div <= k1; ++div)
     for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
+  // The dense tier's rays (RingBandOptions::dense_fan_step_deg), as far from
+  // the edges as the staircase directions' below.
+  if (dense_)
+    for (double phi = opt_.dense_fan_step_deg; phi < theta - 5.0; phi += opt_.dense_fan_step_deg)
+      if (phi > 5.0) phis.push_back(phi);
   double to_stair = std::numeric_limits<double>::infinity();
   const std::vector<StairVertex> around = near_stairs(a, 3.0 * gv);
   for (const StairVertex& sv : around) to_stair = std::min(to_stair, dist(sv.p, a));
@@ -933,6 +948,12 @@ bool RingBand::has_lean_fans() const {
     const double theta = b_.interior_angle_deg(b_.edges[e].a);
     if (gets_fan(theta) && lean_vertex(theta)) return true;
   }
+  return false;
+}
+
+bool RingBand::has_fans() const {
+  for (const std::uint32_t e : ring_edges_)
+    if (gets_fan(b_.interior_angle_deg(b_.edges[e].a))) return true;
   return false;
 }
 
@@ -2087,9 +2108,6 @@ RingBand::Search RingBand::search(bool lean_tier) {
   // has one (before it, above opt_.early_bar_deg). Either way the band is
   // the best one, as without the bars. The lean tier stops after
   // first_bar_deg.
-  auto bar_of = [](double deg) {
-    return deg > 0 ? static_cast<float>(std::pow(std::sin(deg * (kPi / 180)), 2)) : kUnreached;
-  };
   const float first_bar = bar_of(opt_.first_bar_deg);
   std::vector<float> bars;
   if (first_bar > kUnreached && opt_.early_bar_deg > opt_.first_bar_deg)
@@ -2130,11 +2148,14 @@ std::optional<BandResult> RingBand::band_of(const Search& s, Point& uncertified)
   // values of those are unchanged).
   if (!s.back_of_best) solve(s.best_x, true, std::nextafter(s.best, kUnreached));
   std::optional<BandResult> r = reconstruct(s.best_x, uncertified);
-  if (r) r->lean_fans = lean_;
+  if (r) {
+    r->lean_fans = lean_;
+    r->dense_fans = dense_;
+  }
   return r;
 }
 
-// Two tiers. Most of the band's time goes to the ring points of the fans
+// Three tiers. Most of the band's time goes to the ring points of the fans
 // (on issue 3's disk, 60 at each of the outer ring's 4,000 vertices of
 // 179.9 degrees), and most bands need only some of them. So the program
 // first runs on a lean set (RingBandOptions::lean_fans_within_deg), from
@@ -2142,15 +2163,17 @@ std::optional<BandResult> RingBand::band_of(const Search& s, Point& uncertified)
 // first bar and its ring points can be certified (certify_ring_points,
 // where coordinates are large against the cells); a ring where it finds
 // no such band gets the full program, exactly as with no lean tier, so
-// every ring that meshed without the tier meshes with it and a refusal is
-// the full program's. With every start the lean tier cost more where it
+// every ring that meshed without the tier meshes with it. With every start the lean tier cost more where it
 // fails: the 140-run's meshing took 18.2 s against 17.5 with the nearest
 // start only, 19.4 without the tier. The lean set is not a subset in the
 // program's terms (upper steps from edge points span at most 64 upper
 // points), so a lean band can score higher than the full one: on the disk
 // 27.6 against 26.75 degrees. The lean set alone, with no full program
 // behind it (session 20), left two rings of the long run of 10,003 with
-// no band above 20 degrees (spiral 1248, near-collinear 1989).
+// no band above 20 degrees (spiral 1248, near-collinear 1989). Where the
+// full program's best band is below G3's c (or there is none), the dense
+// tier (RingBandOptions::dense_fans_below_deg) runs it again on more ring
+// points and the better band is kept; a refusal is the better one's.
 BandResult RingBand::run() {
   walk_ring();
   prepare_upper();
@@ -2163,24 +2186,45 @@ BandResult RingBand::run() {
     const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
     rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
   }
-  for (const bool lean : {true, false}) {
-    if (lean && !(opt_.first_bar_deg > 0 && has_lean_fans())) continue;
-    lean_ = lean;
+  enum class Tier { lean, full, dense };
+  const float dense_bar = bar_of(opt_.dense_fans_below_deg);
+  // The full tier's outcome, for the dense tier to beat: its band (if any,
+  // and its score) or why it has none.
+  std::optional<BandResult> full_band;
+  float full_best = kUnreached;
+  std::optional<MeshingError> full_failure;
+  for (const Tier tier : {Tier::lean, Tier::full, Tier::dense}) {
+    if (tier == Tier::lean && !(opt_.first_bar_deg > 0 && has_lean_fans())) continue;
+    if (tier == Tier::dense && !(opt_.dense_fans_below_deg > 0 && opt_.dense_fan_step_deg > 0 &&
+                                 full_best <= dense_bar && has_fans()))
+      break;
+    lean_ = tier == Tier::lean;
+    dense_ = tier == Tier::dense;
     build_upper();
     build_windows();
     build_upper_blocks();
-    const Search s = search(lean);
+    const Search s = search(lean_);
     if (s.best_x >= 0) {
       Point uncertified;
-      if (std::optional<BandResult> r = band_of(s, uncertified)) return std::move(*r);
-      if (lean) continue;  // the full program decides
-      throw MeshingError("could not round the points of the boundary band of ring " + std::to_string(ring_) +
-                             " near " + format_point(uncertified) +
-                             " so that every angle is at most 90 + 1e-7 degrees (the coordinates are large "
-                             "against the cells there)",
-                         uncertified);
+      std::optional<BandResult> r = band_of(s, uncertified);
+      if (r && tier == Tier::lean) return std::move(*r);
+      if (r && tier == Tier::full) {
+        if (s.best > dense_bar) return std::move(*r);
+        full_band = std::move(r);
+        full_best = s.best;
+        continue;
+      }
+      if (r && (!full_band || s.best > full_best)) return std::move(*r);  // the dense tier's, better
+      if (r || tier == Tier::lean) continue;  // the full program (or its band) decides
+      if (tier == Tier::full)
+        full_failure = MeshingError("could not round the points of the boundary band of ring " +
+                                        std::to_string(ring_) + " near " + format_point(uncertified) +
+                                        " so that every angle is at most 90 + 1e-7 degrees (the coordinates "
+                                        "are large against the cells there)",
+                                    uncertified);
+      continue;
     }
-    if (lean) continue;
+    if (tier != Tier::full) continue;
     // Name the place where the program got stuck: the last node the
     // nearest start reached, and the staircase vertex after it.
     solve(s.nearest_start, false);
@@ -2188,11 +2232,13 @@ BandResult RingBand::run() {
     std::size_t next = far + 1;  // the staircase vertex after it
     while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
     const Point p = lower_[std::min(next, lower_.size() - 1)].p;
-    throw MeshingError("no non-obtuse triangulation of the boundary band of ring " + std::to_string(ring_) +
-                           " past the staircase point " + format_point(lower_[far].p) + " (next " +
-                           format_point(p) + ")",
-                       lower_[far].p);
+    full_failure = MeshingError("no non-obtuse triangulation of the boundary band of ring " +
+                                    std::to_string(ring_) + " past the staircase point " +
+                                    format_point(lower_[far].p) + " (next " + format_point(p) + ")",
+                                lower_[far].p);
   }
+  if (full_band) return std::move(*full_band);
+  if (full_failure) throw *full_failure;
   throw MeshingError("internal: the ring band's program ran no tier", lower_.front().p);
 }
 

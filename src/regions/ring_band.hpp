@@ -98,6 +98,22 @@ struct RingBandOptions {
   // 1.4 s; without the full program behind it, two of the long run's
   // 10,003 domains had no band above 20 degrees (ring_band.cpp, run).
   double lean_fans_within_deg = 30.0;
+  // Dense fans last: where the full program's best band has an angle
+  // below this many degrees (G3's c, detail::kMinAngleGuarantee), or it has
+  // none, the program runs once more with rays every dense_fan_step_deg
+  // around each fanned vertex besides the usual ones (ring_band.cpp,
+  // add_ring_points), and keeps the better band (run). A ring whose full
+  // band is above the bar keeps it, so the tier costs only rings the engine
+  // would otherwise refuse; a refusal is then the dense program's (or the
+  // full one's, if the dense one is no better). The usual rays split a
+  // vertex's angle into halves to fifths or point at the nearby staircase
+  // vertices; where the band needs a split between them, the dense ones
+  // have it: on the generated domains near-collinear 3606 (17.8 degrees
+  // before, 24.1 after), spiral 3529 (15.6, 27.2), slit 4024 (18.3, 31.2)
+  // and spike 5007 (17.1; smallest Steiner angle 25.9) mesh with it (steps
+  // of 5 and 2.5 degrees mesh the same four, 10 only two). 0: no dense tier.
+  double dense_fans_below_deg = 20.0;
+  double dense_fan_step_deg = 5.0;
   // Square steps (ring_band.cpp, add_square_step): the fan that takes the
   // band past a wall beside a coarse band cell. Off only to measure them.
   bool square_steps = true;

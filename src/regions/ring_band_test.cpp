@@ -124,9 +124,12 @@ Domain generated(testgen::general::Family family, std::uint64_t seed, testgen::T
   return testgen::general::generate_general(family, seed, transform).domain();
 }
 
+// Without the isosceles partners, and without the dense tier, which finds
+// bands above 20 degrees without them too (on star 2124, 27.4).
 RingBandOptions without_partners() {
   RingBandOptions options;
   options.isosceles_partners_below_deg = 0;
+  options.dense_fans_below_deg = 0;
   return options;
 }
 
@@ -142,8 +145,9 @@ double smallest_band_angle(const Domain& d, const RingBandOptions& options) {
 // In the generated spiral 7005 (smallest input angle 74 degrees) the
 // staircase meets a wall of two small cell sides beside a coarse band
 // cell; the band behind the wall's lower side has no point a good
-// triangle on it could use. Without the square step the best band has an
-// angle of 15.3 degrees; with it, 20 or more, and the whole mesh passes.
+// triangle on it could use. Without the square step (and without the
+// dense tier) the best band has an angle of 15.3 degrees; with it, 20 or
+// more, and the whole mesh passes.
 // (poly2tri's polygon_test_02.dat needed the step until the tooth rule's
 // limit went from 120 to 250 generations, the crack's mouth below until
 // the teeth that the ring crosses, the letter A until the tooth rule
@@ -152,6 +156,7 @@ TEST(RingBandSquareStep, Spiral7005NeedsIt) {
   const Domain d = generated(testgen::general::Family::spiral, 7005, testgen::Transform::none);
   RingBandOptions without;
   without.square_steps = false;
+  without.dense_fans_below_deg = 0;  // which finds a band of 27.3 degrees without the step
   EXPECT_LT(smallest_band_angle(d, without), detail::kMinAngleGuarantee);
   EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
   expect_nice_mesh(d);
@@ -413,6 +418,46 @@ TEST(RingBandLeanFans, SpiralWithoutALeanBandGetsTheFullProgram) {
   EXPECT_EQ(tiered[0].triangles, full[0].triangles);
   EXPECT_TRUE(tiered[1].lean_fans);
   expect_nice_mesh(d);
+}
+
+RingBandOptions without_dense_tier() {
+  RingBandOptions options;
+  options.dense_fans_below_deg = 0;
+  return options;
+}
+
+// Near-collinear 3606 of a fresh generated set (no transform): a nearly
+// straight convex vertex one fine cell below a staircase wall, whose fan
+// has to split the angle at a direction that neither the usual fractions
+// of it nor the nearby staircase vertices' directions give. The full
+// program's best band has an angle below 20 degrees (17.8), so the dense
+// tier runs (ring_band.cpp, run) and its band is above 20; the whole mesh
+// passes.
+TEST(RingBandDenseFans, NearlyStraightVertexBelowAWallGetsTheDenseTier) {
+  const Domain d = generated(testgen::general::Family::near_collinear, 3606, testgen::Transform::none);
+  EXPECT_LT(smallest_band_angle(d, without_dense_tier()), detail::kMinAngleGuarantee);
+  int dense = 0;
+  for (const BandResult& band : bands_and_wedges(d, RingBandOptions{})) dense += band.dense_fans;
+  EXPECT_GE(dense, 1);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
+  expect_nice_mesh(d);
+}
+
+// A ring whose full band is above the bar keeps that band: the tier does
+// not run (no band of the letter A, a CG:SHOP polygon and Triangle's
+// double_hex2.poly comes from it) and the bands are those without it.
+TEST(RingBandDenseFans, RingsAboveTheBarKeepTheirBands) {
+  const std::vector<Domain> domains{capital_a(), cgshop_simple_polygon_60(),
+                                    io::read_domain(testdata::data_dir() + "/triangle/double_hex2.poly")};
+  for (const Domain& d : domains) {
+    const std::vector<BandResult> tiered = bands_and_wedges(d, RingBandOptions{});
+    const std::vector<BandResult> without = bands_and_wedges(d, without_dense_tier());
+    ASSERT_EQ(tiered.size(), without.size());
+    for (std::size_t r = 0; r < tiered.size(); ++r) {
+      EXPECT_FALSE(tiered[r].dense_fans) << "ring " << r;
+      EXPECT_EQ(tiered[r].triangles, without[r].triangles) << "ring " << r;
+    }
+  }
 }
 }  // namespace
 }  // namespace nicemesh::regions
