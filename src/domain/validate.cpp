@@ -190,6 +190,14 @@ class Validator {
  private:
   // --- messages ------------------------------------------------------------
   std::string vtx(std::uint32_t v) const { return "vertex " + std::to_string(v) + " " + format_point(in_.points[v]); }
+  // The refusal of `count` interior points that lie on no `what` (ring or
+  // segment), naming the first.
+  UnsupportedError points_on_nothing(std::size_t count, const char* what, std::uint32_t first) const {
+    return UnsupportedError(
+        std::to_string(count) + " point" + (count > 1 ? "s lie" : " lies") + " on no " + what +
+        " (the first is " + vtx(first) +
+        "); interior points not supported yet (the CLI's --boundary-only leaves them out)");
+  }
   std::string seg(const Edge& e) const {
     std::string s = "segment " + std::to_string(e.input) + " (" + vtx(e.a) + " - " + vtx(e.b) + ")";
     if (ring_mode_) s += " of ring " + std::to_string(e.ring);
@@ -410,9 +418,7 @@ class Validator {
       if (canon_[v] == v && owner_ring_[v] == kNone && count++ == 0) first = v;
     }
     if (count > 0) {
-      throw UnsupportedError(
-          std::to_string(count) + " point" + (count > 1 ? "s lie" : " lies") + " on no ring (the first is " +
-          vtx(first) + "); interior points not supported yet (the CLI's --boundary-only leaves them out)");
+      throw points_on_nothing(count, "ring", first);
     }
   }
 
@@ -543,10 +549,7 @@ class Validator {
     for (std::uint32_t v : used_vertices())
       if (degree_[v] == 0) isolated.push_back(v);
     if (!isolated.empty()) {
-      throw UnsupportedError(
-          std::to_string(isolated.size()) + " point" + (isolated.size() > 1 ? "s lie" : " lies") +
-          " on no segment (the first is " + vtx(isolated.front()) +
-          "); interior points not supported yet (the CLI's --boundary-only leaves them out)");
+      throw points_on_nothing(isolated.size(), "segment", isolated.front());
     }
   }
 

@@ -351,6 +351,12 @@ class RingBand {
   // The band of a search that found one; none if its ring points cannot
   // be certified (certify_ring_points; `uncertified` gets the place).
   std::optional<BandResult> band_of(const Search& s, Point& uncertified);
+  // One tier of run: lean or dense fans (lean_, dense_) or neither (the
+  // full program). Its band, if the program finds one whose ring points can
+  // be certified, with its score in `best`; otherwise none, and `failure`
+  // (if given) gets why, with the place.
+  enum class Tier { lean, full, dense };
+  std::optional<BandResult> run_tier(Tier tier, float& best, std::optional<MeshingError>* failure);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
   // Numbers the nodes that exist (has_node) densely, in slot order.
@@ -2186,60 +2192,56 @@ BandResult RingBand::run() {
     const double sin_tolerance = std::sin(geometry::kRightAngleToleranceDeg * (3.14159265358979323846 / 180));
     rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
   }
-  enum class Tier { lean, full, dense };
-  const float dense_bar = bar_of(opt_.dense_fans_below_deg);
-  // The full tier's outcome, for the dense tier to beat: its band (if any,
-  // and its score) or why it has none.
-  std::optional<BandResult> full_band;
+  float best = kUnreached;
+  if (opt_.first_bar_deg > 0 && has_lean_fans())
+    if (std::optional<BandResult> lean = run_tier(Tier::lean, best, nullptr)) return std::move(*lean);
+  // The full program, and where its best band is below the dense bar (or
+  // it has none) the dense tier, if it has fans to add rays to; the better
+  // band is kept.
+  std::optional<MeshingError> failure;
   float full_best = kUnreached;
-  std::optional<MeshingError> full_failure;
-  for (const Tier tier : {Tier::lean, Tier::full, Tier::dense}) {
-    if (tier == Tier::lean && !(opt_.first_bar_deg > 0 && has_lean_fans())) continue;
-    if (tier == Tier::dense && !(opt_.dense_fans_below_deg > 0 && opt_.dense_fan_step_deg > 0 &&
-                                 full_best <= dense_bar && has_fans()))
-      break;
-    lean_ = tier == Tier::lean;
-    dense_ = tier == Tier::dense;
-    build_upper();
-    build_windows();
-    build_upper_blocks();
-    const Search s = search(lean_);
-    if (s.best_x >= 0) {
-      Point uncertified;
-      std::optional<BandResult> r = band_of(s, uncertified);
-      if (r && tier == Tier::lean) return std::move(*r);
-      if (r && tier == Tier::full) {
-        if (s.best > dense_bar) return std::move(*r);
-        full_band = std::move(r);
-        full_best = s.best;
-        continue;
-      }
-      if (r && (!full_band || s.best > full_best)) return std::move(*r);  // the dense tier's, better
-      if (r || tier == Tier::lean) continue;  // the full program (or its band) decides
-      if (tier == Tier::full)
-        full_failure = MeshingError("could not round the points of the boundary band of ring " +
-                                        std::to_string(ring_) + " near " + format_point(uncertified) +
-                                        " so that every angle is at most 90 + 1e-7 degrees (the coordinates "
-                                        "are large against the cells there)",
-                                    uncertified);
-      continue;
-    }
-    if (tier != Tier::full) continue;
-    // Name the place where the program got stuck: the last node the
-    // nearest start reached, and the staircase vertex after it.
-    solve(s.nearest_start, false);
-    const std::size_t far = last_reached_;
-    std::size_t next = far + 1;  // the staircase vertex after it
-    while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
-    const Point p = lower_[std::min(next, lower_.size() - 1)].p;
-    full_failure = MeshingError("no non-obtuse triangulation of the boundary band of ring " +
-                                    std::to_string(ring_) + " past the staircase point " +
-                                    format_point(lower_[far].p) + " (next " + format_point(p) + ")",
-                                lower_[far].p);
+  std::optional<BandResult> full = run_tier(Tier::full, full_best, &failure);
+  if (full && full_best > bar_of(opt_.dense_fans_below_deg)) return std::move(*full);
+  if (opt_.dense_fans_below_deg > 0 && opt_.dense_fan_step_deg > 0 && has_fans()) {
+    std::optional<BandResult> dense = run_tier(Tier::dense, best, nullptr);
+    if (dense && (!full || best > full_best)) return std::move(*dense);
   }
-  if (full_band) return std::move(*full_band);
-  if (full_failure) throw *full_failure;
-  throw MeshingError("internal: the ring band's program ran no tier", lower_.front().p);
+  if (full) return std::move(*full);
+  throw *failure;
+}
+
+std::optional<BandResult> RingBand::run_tier(Tier tier, float& best, std::optional<MeshingError>* failure) {
+  lean_ = tier == Tier::lean;
+  dense_ = tier == Tier::dense;
+  build_upper();
+  build_windows();
+  build_upper_blocks();
+  const Search s = search(lean_);
+  best = s.best;
+  if (s.best_x >= 0) {
+    Point uncertified;
+    std::optional<BandResult> r = band_of(s, uncertified);
+    if (!r && failure != nullptr)
+      *failure = MeshingError("could not round the points of the boundary band of ring " +
+                                  std::to_string(ring_) + " near " + format_point(uncertified) +
+                                  " so that every angle is at most 90 + 1e-7 degrees (the coordinates are "
+                                  "large against the cells there)",
+                              uncertified);
+    return r;
+  }
+  if (failure == nullptr) return std::nullopt;
+  // Name the place where the program got stuck: the last node the
+  // nearest start reached, and the staircase vertex after it.
+  solve(s.nearest_start, false);
+  const std::size_t far = last_reached_;
+  std::size_t next = far + 1;  // the staircase vertex after it
+  while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
+  const Point p = lower_[std::min(next, lower_.size() - 1)].p;
+  *failure = MeshingError("no non-obtuse triangulation of the boundary band of ring " +
+                              std::to_string(ring_) + " past the staircase point " +
+                              format_point(lower_[far].p) + " (next " + format_point(p) + ")",
+                          lower_[far].p);
+  return std::nullopt;
 }
 
 }  // namespace
