@@ -273,25 +273,25 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
 // The failure policy (issue 3, G6) on a domain the engine cannot mesh with
 // the guarantees: exit 1, a message naming the worst corner and where it
 // is, and no file written. The domain (tests/data/refused) is a generated
-// comb (scaled by 1e-6) that the engine refuses today: 121 corners fall
-// below 20 degrees, the worst (18.63) is not the first in the triangle
-// order, and the message must name the worst.
+// near-collinear run (offset by 1e6) that the engine refuses today: 35
+// corners fall below 20 degrees, the worst (18.33) is the last in the
+// triangle order (the first is 18.50), and the message must name the
+// worst.
 TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
-  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/comb_3188.json";
+  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/near_collinear_9052.json";
   ASSERT_TRUE(fs::exists(input)) << input;
   make_dir("out");
-  const RunResult result = run({"mesh", input.string(), "-o", "out/comb", "--format", "all"});
+  const RunResult result = run({"mesh", input.string(), "-o", "out/run", "--format", "all"});
   EXPECT_EQ(result.exit_status, 1) << result.err;
   expect_prefixed(result.err);
   EXPECT_NE(result.err.find("meshing failed"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("could not keep every angle >= 20"), std::string::npos) << result.err;
-  // The worst corner (18.63 degrees at (1.978e-05, 2.297e-05)), not the
-  // 18.89 one near (2.182e-05, 2.553e-05) that comes first in the triangle
-  // order.
-  EXPECT_NE(result.err.find("an angle of 18.63"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("at (1.978224130222834e-05, 2.2969190162920587e-05)"), std::string::npos)
-      << result.err;
-  EXPECT_NE(result.err.find("the worst of 121 corners"), std::string::npos) << result.err;
+  // The worst corner (18.33 degrees at (1000015.85, 999955.90)), not the
+  // 18.50 one near (1000015.40, 999956.12) that comes first in the
+  // triangle order.
+  EXPECT_NE(result.err.find("an angle of 18.32"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("at (1000015.8515625, 999955.8984375)"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("the worst of 35 corners"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
 }
 

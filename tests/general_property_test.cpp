@@ -463,6 +463,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   cases.insert(
       cases.end(),
       {{Family::near_collinear, 3606}, {Family::spiral, 3529}, {Family::slit, 4024}, {Family::spike, 5007}});
+  // Comb 3188 and slit 4034 (scaled by 1e-6) of the fresh set need the
+  // off-centre square steps (ring_band.cpp, square_step_off_centres;
+  // before, 18.63 and 19.72 degrees below the foot of a wall at a tooth
+  // crawl's end).
+  cases.insert(cases.end(), {{Family::comb, 3188}, {Family::slit, 4034}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

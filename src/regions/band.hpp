@@ -26,7 +26,8 @@ struct BandResult {
   // The band came from the lean tier of the ring band's program
   // (RingBandOptions::lean_fans_within_deg); false for every other band.
   bool lean_fans = false;
-  // The band came from the dense tier (RingBandOptions::dense_fans_below_deg).
+  // The band came from the last tier, the dense fans and off-centre square
+  // steps (RingBandOptions::dense_fans_below_deg).
   bool dense_fans = false;
 };
 

@@ -46,7 +46,12 @@ constexpr std::size_t kBridgeSlot = kTentSlot + 2 * kTentScales;
 // have a step of its own).
 constexpr std::size_t kStepSlot = kBridgeSlot + (kPocketWidth - 1);
 constexpr std::size_t kLeadStepSlot = kStepSlot + 1;
-constexpr std::size_t kSlots = kLeadStepSlot + 1;
+// The off-centre fan points of a square step without leads (see
+// square_step_off_centres): two walls, kOffCentres offsets each.
+constexpr int kOffCentres = 3;
+constexpr double kOffCentreOffset[kOffCentres] = {0.25, 0.3125, 0.375};
+constexpr std::size_t kOffStepSlot = kLeadStepSlot + 1;
+constexpr std::size_t kSlots = kOffStepSlot + 2 * kOffCentres;
 
 using geometry::format_point;
 
@@ -381,6 +386,9 @@ class RingBand {
   const StairVertex& stair_at(std::size_t j) const { return stairs_.vertices[j % stairs_.vertices.size()]; }
   void add_square_step(std::size_t i, std::size_t l, const SquareStep& st, const std::vector<double>& P,
                        std::vector<std::uint8_t>& has_node);
+  // The off-centre fan points of a square step without leads, in slot
+  // order (none for a step with a lead; see add_square_step).
+  std::vector<Point> square_step_off_centres(const SquareStep& st) const;
   // next_turn_[i]: the first staircase vertex after i (stairs_ order,
   // unwrapped: in (i, i + n]) where the staircase turns, i.e. that is not
   // inside a straight run. One pass, so that the pockets and square steps
@@ -472,6 +480,8 @@ class RingBand {
   // The tier of run: the lean fans (see RingBandOptions::lean_fans_within_deg)
   // or the dense ones (RingBandOptions::dense_fans_below_deg).
   bool lean_ = false, dense_ = false;
+  // The lower chain has the off-centre square steps (the last tier's).
+  bool off_centres_ = false;
   // prepare_upper's wanted points and isosceles partners, per ring edge.
   std::vector<std::vector<EdgeCandidate>> candidates_, partners_;
   util::HugePageVector<UpperPoint> upper_;
@@ -745,7 +755,7 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
     for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
   // The dense tier's rays (RingBandOptions::dense_fan_step_deg), as far from
   // the edges as the staircase directions' below.
-  if (dense_)
+  if (dense_ && opt_.dense_fan_step_deg > 0)
     for (double phi = opt_.dense_fan_step_deg; phi < theta - 5.0; phi += opt_.dense_fan_step_deg)
       if (phi > 5.0) phis.push_back(phi);
   double to_stair = std::numeric_limits<double>::infinity();
@@ -1345,39 +1355,88 @@ void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& s
   // With a lead-in the move starts on the fourth side, with a lead-out it
   // ends on the third.
   if (st.lead_in > i || l + st.lead_out > stairs_.vertices.size()) return;
-  const std::size_t from = i - st.lead_in, end = l + st.lead_out;
+  const std::size_t from = i - st.lead_in, end = l + st.lead_out, c = i + (st.c - st.i);
   // The fan over the chain's mandatory vertices and the optional ones at
   // the sides' midpoints (the others stay unused); O lies right of the
-  // chain, in the band.
-  std::vector<Point> fan{stair_[from].p};
-  // The chain's vertices after j0 up to j1, the midpoints of its sides
-  // being those a / 2 from `corner`.
-  auto take = [&](std::size_t j0, std::size_t j1, const Point& corner) {
-    for (std::size_t j = j0 + 1; j <= j1; ++j)
-      if (j == j1 || !stair_[j].optional || dist(stair_[j].p, corner) == a / 2) fan.push_back(stair_[j].p);
+  // chain, in the band. An off-centre fan point keeps only the midpoint of
+  // its own wall (the other side's optional midpoint would have an obtuse
+  // angle in the fan; square_step_off_centres).
+  auto chain = [&](bool mid_in, bool mid_out) {
+    std::vector<Point> fan{stair_[from].p};
+    // The chain's vertices after j0 up to j1, the midpoints of its sides
+    // being those a / 2 from `corner`.
+    auto take = [&](std::size_t j0, std::size_t j1, const Point& corner, bool midpoints) {
+      for (std::size_t j = j0 + 1; j <= j1; ++j)
+        if (j == j1 || !stair_[j].optional || (midpoints && dist(stair_[j].p, corner) == a / 2))
+          fan.push_back(stair_[j].p);
+    };
+    take(from, i, stair_[i].p, true);  // the lead-in, on the fourth side
+    take(i, c, C, mid_in);             // the two sides at C
+    take(c, l, C, mid_out);
+    take(l, end, stair_[l].p, true);  // the lead-out, on the third side
+    return fan;
   };
-  take(from, i, stair_[i].p);  // the lead-in, on the fourth side
-  take(i, l, C);               // the two sides at C
-  take(l, end, stair_[l].p);   // the lead-out, on the third side
-  std::vector<std::array<Point, 3>> tri;
-  float score = kStartScore;
-  for (std::size_t j = 0; j + 1 < fan.size(); ++j) {
-    const std::array<Point, 3> t{fan[j + 1], fan[j], O};
-    score = std::min(score, triangle_score(t[0], t[1], t[2]));
-    tri.push_back(t);
+  const std::uint32_t k = static_cast<std::uint32_t>(kSlots * from);
+  // The fan from centre X as the move from -> node `to` -> end, if every
+  // triangle is non-obtuse.
+  auto add_fan = [&](const std::vector<Point>& fan, const Point& X, std::uint32_t to) {
+    std::vector<std::array<Point, 3>> tri;
+    float score = kStartScore;
+    for (std::size_t j = 0; j + 1 < fan.size(); ++j) {
+      const std::array<Point, 3> t{fan[j + 1], fan[j], X};
+      score = std::min(score, triangle_score(t[0], t[1], t[2]));
+      tri.push_back(t);
+    }
+    if (score < 0) return;
+    lower_[to] = LowerNode{X, (P[i] + P[l]) / 2, stair_[i].g, -1};
+    has_node[to] = 1;
+    LowerMove first{to, score};
+    first.notch = static_cast<std::int32_t>(from + 1);
+    first.notch_end = static_cast<std::int32_t>(end - 1);
+    first.fill = static_cast<std::int32_t>(fills_.size());
+    fills_.push_back(std::move(tri));
+    lower_moves_[k].push_back(first);
+    lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * end)));
+  };
+  add_fan(chain(true, true), O, k + static_cast<std::uint32_t>(st.lead_in > 0 ? kLeadStepSlot : kStepSlot));
+  const std::vector<Point> off = square_step_off_centres(st);
+  for (std::size_t j = 0; j < off.size(); ++j) {
+    const bool first_wall = j < kOffCentres;
+    add_fan(chain(first_wall, !first_wall), off[j], k + static_cast<std::uint32_t>(kOffStepSlot + j));
   }
-  if (score < 0) return;
-  const std::uint32_t k = static_cast<std::uint32_t>(kSlots * from),
-                      to = k + static_cast<std::uint32_t>(st.lead_in > 0 ? kLeadStepSlot : kStepSlot);
-  lower_[to] = LowerNode{O, (P[i] + P[l]) / 2, stair_[i].g, -1};
-  has_node[to] = 1;
-  LowerMove first{to, score};
-  first.notch = static_cast<std::int32_t>(from + 1);
-  first.notch_end = static_cast<std::int32_t>(end - 1);
-  first.fill = static_cast<std::int32_t>(fills_.size());
-  fills_.push_back(std::move(tri));
-  lower_moves_[k].push_back(first);
-  lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * end)));
+}
+
+// Off-centre square steps. Where a tooth crawl ends (CONSTRUCTIONS.md
+// section 1), the fine staircase's last vertex A is the foot of a wall A K
+// of one coarse side a (two fine sides, its midpoint M a vertex), the
+// staircase runs on along the coarse side K L, and the ring lies a distance
+// d below A, nearly parallel to the fine staircase. The centred fan's band
+// side at O is a straight angle: from d of about a / 2 on, one ring point Y
+// serves both band triangles at O (right angles there), on the diagonal's
+// normal through O, and the triangle below A has atan(d / (a + d)) at Y,
+// below 20 degrees up to d = 0.57 a (comb 3188 at 0.51 a, slit 4034 at
+// 0.56 a). With the fan's centre moved along the wall's midline to
+// S = M + t (L - K), 0 < t < 1/2, the fan S A M, S M K, S K L stays
+// non-obtuse (right angles at M; at A atan(2 t), 26.6 degrees for t = 1/4)
+// provided it leaves out the optional midpoint of K L, which would have an
+// obtuse angle in it (the coarse cell beyond keeps that side whole), and
+// the band side of S is below 180 degrees (150 for t = 1/4), so one ring
+// point serves A S and S L without right angles at S. A model of the
+// corner (tools/sweeps/off_centre_square_step.py: the best band on a flat
+// ring with ring points every 0.02 a) gives the fans of t = 1/4, 5/16 and
+// 3/8 at least 20.79 degrees for d / a from 0.3 to 0.8 (26.85 at 0.55),
+// where the centred fan's falls to 19.54 at 0.55. The mirror image (the
+// crawl ending at the wall K L) takes S = midpoint(K, L) + t (A - K). The
+// program chooses among the centres; the off-centre ones are in the last
+// tier only (RingBandOptions::off_centre_square_steps).
+std::vector<Point> RingBand::square_step_off_centres(const SquareStep& st) const {
+  if (!off_centres_ || st.lead_in > 0 || st.lead_out > 0) return {};
+  const Point A = stair_at(st.i).p, K = stair_at(st.c).p, L = stair_at(st.l).p;
+  std::vector<Point> off;
+  for (const auto& [wall, across] : {std::pair{midpoint(A, K), Point{L.x - K.x, L.y - K.y}},
+                                     std::pair{midpoint(K, L), Point{A.x - K.x, A.y - K.y}}})
+    for (const double t : kOffCentreOffset) off.push_back({wall.x + t * across.x, wall.y + t * across.y});
+  return off;
 }
 
 // A pocket: from staircase vertex i the staircase runs down a wall, turns
@@ -2179,7 +2238,11 @@ std::optional<BandResult> RingBand::band_of(const Search& s, Point& uncertified)
 // no band above 20 degrees (spiral 1248, near-collinear 1989). Where the
 // full program's best band is below G3's c (or there is none), the dense
 // tier (RingBandOptions::dense_fans_below_deg) runs it again on more ring
-// points and the better band is kept; a refusal is the better one's.
+// points and, where the ring has square steps, with the off-centre ones in
+// the lower chain (built again for it; square_step_off_centres), and the
+// better band is kept; a refusal is the better one's. Where the full
+// band is above the bar, the last tier does not run, so no such ring's
+// band changes with what the tier adds.
 BandResult RingBand::run() {
   walk_ring();
   prepare_upper();
@@ -2202,7 +2265,13 @@ BandResult RingBand::run() {
   float full_best = kUnreached;
   std::optional<BandResult> full = run_tier(Tier::full, full_best, &failure);
   if (full && full_best > bar_of(opt_.dense_fans_below_deg)) return std::move(*full);
-  if (opt_.dense_fans_below_deg > 0 && opt_.dense_fan_step_deg > 0 && has_fans()) {
+  const bool dense_rays = opt_.dense_fan_step_deg > 0 && has_fans();
+  const bool off_centres = opt_.off_centre_square_steps && !square_steps_.empty();
+  if (opt_.dense_fans_below_deg > 0 && (dense_rays || off_centres)) {
+    if (off_centres) {
+      off_centres_ = true;
+      build_lower();
+    }
     std::optional<BandResult> dense = run_tier(Tier::dense, best, nullptr);
     if (dense && (!full || best > full_best)) return std::move(*dense);
   }

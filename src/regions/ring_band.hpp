@@ -111,12 +111,23 @@ struct RingBandOptions {
   // have it: on the generated domains near-collinear 3606 (17.8 degrees
   // before, 24.1 after), spiral 3529 (15.6, 27.2), slit 4024 (18.3, 31.2)
   // and spike 5007 (17.1; smallest Steiner angle 25.9) mesh with it (steps
-  // of 5 and 2.5 degrees mesh the same four, 10 only two). 0: no dense tier.
+  // of 5 and 2.5 degrees mesh the same four, 10 only two). The same last
+  // tier has the off-centre square steps (below). 0: no last tier.
   double dense_fans_below_deg = 20.0;
   double dense_fan_step_deg = 5.0;
   // Square steps (ring_band.cpp, add_square_step): the fan that takes the
   // band past a wall beside a coarse band cell. Off only to measure them.
   bool square_steps = true;
+  // Off-centre square steps (ring_band.cpp, square_step_off_centres): fan
+  // centres a quarter to three eighths of the side from one wall, for the
+  // square step at a tooth crawl's end. Part of the last tier only (with
+  // the dense fans: where the full program's best band is below
+  // dense_fans_below_deg), so that no ring the full program meshes above
+  // that bar changes: offered in every tier (a first build) they changed
+  // the census's bands, its worst from 22.98 to 20.64 degrees at an acute
+  // wedge whose base took other points. Comb 3188 and slit 4034 of the
+  // fresh generated set mesh with them. Off only to measure them.
+  bool off_centre_square_steps = true;
   // Segments (ValidDomain indices) that are the cuts A B of acute vertices
   // (acute_cut.hpp): the wedge later meshes v A B on the points the band
   // puts on them, and its strips need the two end intervals not much

@@ -162,6 +162,26 @@ TEST(RingBandSquareStep, Spiral7005NeedsIt) {
   expect_nice_mesh(d);
 }
 
+// Comb 3188 of a fresh generated set (scaled by 1e-6): a tooth crawl ends
+// at a wall of one coarse side (two fine ones) with the ring 0.51 of the
+// side below the wall's foot, and the square's top side has an optional
+// midpoint. The centred fan leaves 18.6 degrees below the wall's foot in
+// the full program's best band (and the dense fans do not help), so the
+// last tier runs with the off-centre square steps (ring_band.cpp,
+// square_step_off_centres) and its band is above 20; the whole mesh
+// passes.
+TEST(RingBandSquareStep, OffCentreFanAtACrawlsEnd) {
+  const Domain d = generated(testgen::general::Family::comb, 3188, testgen::Transform::scale_1e_minus6);
+  RingBandOptions without;
+  without.off_centre_square_steps = false;
+  EXPECT_LT(smallest_band_angle(d, without), detail::kMinAngleGuarantee);
+  int last_tier = 0;
+  for (const BandResult& band : bands_and_wedges(d, RingBandOptions{})) last_tier += band.dense_fans;
+  EXPECT_GE(last_tier, 1);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
+  expect_nice_mesh(d);
+}
+
 TEST(RingBandSquareStep, PolygonTest02Meshes) { expect_nice_mesh(poly2tri_polygon_test_02()); }
 
 TEST(RingBandSquareStep, SquareWithCrackMeshes) { expect_nice_mesh(square_with_crack()); }
