@@ -468,6 +468,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // before, 18.63 and 19.72 degrees below the foot of a wall at a tooth
   // crawl's end).
   cases.insert(cases.end(), {{Family::comb, 3188}, {Family::slit, 4034}});
+  // Comb 3745 of the fresh set and comb 9442 of the set of seeds
+  // 9000-10428 (both offset by 1e6) need the deep column tips
+  // (classify.cpp, Classifier::deep_column_tips; before, no band in a
+  // finger's tip beyond a column one leaf wide).
+  cases.insert(cases.end(), {{Family::comb, 3745}, {Family::comb, 9442}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

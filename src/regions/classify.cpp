@@ -172,6 +172,17 @@ class Classifier {
         return tooth_generation_[static_cast<std::size_t>(a)];
     return 0;
   }
+  // The children of split cells take the generation after their trigger's.
+  void mark_generations(const std::vector<std::pair<std::uint32_t, int>>& split) {
+    for (const auto& [c, trigger] : split) {
+      if (qt_.is_leaf(c)) continue;
+      for (int q = 0; q < 4; ++q) {
+        const std::uint32_t ch = qt_.child(c, q);
+        if (tooth_generation_.size() <= ch) tooth_generation_.resize(ch + 1, 0);
+        tooth_generation_[ch] = static_cast<std::uint16_t>(trigger + 1);
+      }
+    }
+  }
   // Splits the leaves among `cells` and restores the refinement rules;
   // false if there were none.
   bool split_all(const std::vector<std::uint32_t>& cells) {
@@ -205,6 +216,11 @@ class Classifier {
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
   void demote_crawl_ends();
+  // The band leaves beyond deep column tips, with the generation that
+  // triggers each (see the definition).
+  std::vector<std::pair<std::uint32_t, int>> deep_column_tips();
+  // Does the segment a b cross a ring edge listed near c's parent?
+  bool crosses_ring_near(std::uint32_t c, const Point& a, const Point& b) const;
   std::vector<std::uint32_t> uneven_cut_base_leaves() const;
   void remove_pinches(std::vector<StairEdge>& edges, std::vector<std::vector<std::uint32_t>>& loops);
   std::vector<std::uint32_t> island_mouth(const std::vector<StairEdge>& edges,
@@ -649,6 +665,89 @@ void Classifier::demote_crawl_ends() {
   for (std::uint32_t n : ends) interior_[n] = 0;
 }
 
+// Deep column tips. Where a thin finger of the domain (a comb's tooth) is a
+// little more than three cells of some size wide, the interior can be a
+// column one leaf wide up its middle that ends well before the finger's
+// end (off the middle, a leaf of that size beyond it is just too close to
+// one wall): the band then fills the finger's tip, a channel
+// several cells long with the staircase only at the column's end. Every
+// band triangle has a vertex on the staircase and one on the ring, so no
+// band reaches into such a channel ("no non-obtuse triangulation of the
+// boundary band past the staircase point": combs 3745 and 9442 of the
+// fresh generated sets, a column of cells 0.031 wide ending 0.33 before
+// the tip of a finger 0.1 wide). The tooth rule does not see it (the band
+// leaf beyond the tip has the column's size, no finer interior beside it).
+// Split the band leaf c beyond the end of such a column tip n (an interior
+// leaf of c's size with interior on one side only, the side opposite c)
+// when
+// - some child of c could be interior at its size (tooth_candidate),
+// - no input vertex is within c's reach (a column pointing at a vertex
+//   would follow it down to the coordinates' resolution: the census's
+//   vertex cases at the origin did, without this and the channel test),
+// - the ring lies on both sides of c within 3 sides across the column (a
+//   channel, not a band beside one edge), and
+// - no ring edge lies within 2.5 sides ahead of the tip (the dead end is
+//   deeper than a band triangle on the tip's side can reach).
+// Finer cells need proportionally less clearance, so the children nearest
+// the finger's middle are interior and the tooth rule takes the finer size
+// on up the finger. The children count as a tooth generation after the
+// tip's (kToothGenerations limits both). It changes no mesh of
+// ../shared/data (243 files, with and without --boundary-only) and no
+// census case.
+std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
+  std::vector<std::pair<std::uint32_t, int>> out;
+  std::vector<std::uint32_t> around;
+  const auto interior_sides = [&](std::uint32_t n) {
+    int sides = 0;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(n, s, around);
+      if (std::any_of(around.begin(), around.end(), [&](std::uint32_t m) { return interior_[m] != 0; }))
+        ++sides;
+    }
+    return sides;
+  };
+  for (std::uint32_t c : qt_.leaves()) {
+    if (interior_[c] || !in_domain(c) || !tooth_candidate(c) || !ft_.vertices_near(c).empty()) continue;
+    const auto& key = qt_.cells()[c].key;
+    const double g = qt_.size(key);
+    const Point lo = qt_.lower_left(key);
+    const Point centre{lo.x + g / 2, lo.y + g / 2};
+    int trigger = kToothGenerations;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(c, s, nb_);
+      for (std::uint32_t n : nb_) {
+        if (!interior_[n] || qt_.cells()[n].key.level != key.level || interior_sides(n) != 1) continue;
+        // d: from the tip n to c, a unit axis direction.
+        const Point nlo = qt_.lower_left(qt_.cells()[n].key);
+        const Point d{(lo.x - nlo.x) / g, (lo.y - nlo.y) / g};
+        const Point foot{centre.x - d.x * g / 2, centre.y - d.y * g / 2};  // mid of the tip's side
+        const Point ahead{foot.x + d.x * 2.5 * g, foot.y + d.y * 2.5 * g};
+        const Point left{centre.x - d.y * 3 * g, centre.y + d.x * 3 * g};
+        const Point right{centre.x + d.y * 3 * g, centre.y - d.x * 3 * g};
+        if (!crosses_ring_near(c, foot, ahead) && crosses_ring_near(c, centre, left) &&
+            crosses_ring_near(c, centre, right))
+          trigger = std::min(trigger, tooth_generation(n));
+      }
+    }
+    if (trigger < kToothGenerations) out.push_back({c, trigger});
+  }
+  return out;
+}
+
+bool Classifier::crosses_ring_near(std::uint32_t c, const Point& a, const Point& b) const {
+  // The parent's list reaches 1.5 of its sides (3 of c's) around it.
+  const std::int64_t up = qt_.parent(c);
+  const auto& bd = ft_.boundary();
+  for (std::uint32_t e : ft_.edges_near(up >= 0 ? static_cast<std::uint32_t>(up) : c)) {
+    const Point& p = bd.vertices[bd.edges[e].a];
+    const Point& q = bd.vertices[bd.edges[e].b];
+    if (geometry::orient2d(a, b, p) * geometry::orient2d(a, b, q) <= 0 &&
+        geometry::orient2d(p, q, a) * geometry::orient2d(p, q, b) <= 0)
+      return true;
+  }
+  return false;
+}
+
 // A long island of interior cells cut off from the ring's main staircase
 // by band leaves of its own size: a channel of the domain whose mouth lies
 // between two vertices, where their clearances (a cell side and a half
@@ -936,14 +1035,7 @@ Classification Classifier::run() {
       std::vector<std::uint32_t> cells;
       for (const auto& t : teeth) cells.push_back(t.first);
       if (split_all(cells)) {
-        for (const auto& [c, trigger] : teeth) {
-          if (qt_.is_leaf(c)) continue;
-          for (int q = 0; q < 4; ++q) {
-            const std::uint32_t ch = qt_.child(c, q);
-            if (tooth_generation_.size() <= ch) tooth_generation_.resize(ch + 1, 0);
-            tooth_generation_[ch] = static_cast<std::uint16_t>(trigger + 1);
-          }
-        }
+        mark_generations(teeth);
         continue;
       }
     }
@@ -956,6 +1048,17 @@ Classification Classifier::run() {
     {
       const std::vector<std::uint32_t> coarse(vertex_coarse_leaves_.begin(), vertex_coarse_leaves_.end());
       if (split_all(coarse)) continue;
+    }
+    // A column of interior leaves one leaf wide that ends in a channel of
+    // band: split the leaf beyond its tip (deep_column_tips).
+    if (opt_.deep_column_tips) {
+      const std::vector<std::pair<std::uint32_t, int>> tips = deep_column_tips();
+      std::vector<std::uint32_t> cells;
+      for (const auto& t : tips) cells.push_back(t.first);
+      if (split_all(cells)) {
+        mark_generations(tips);
+        continue;
+      }
     }
     std::vector<StairEdge> edges;
     std::vector<std::vector<std::uint32_t>> loops;

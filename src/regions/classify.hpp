@@ -127,6 +127,10 @@ struct ClassifyOptions {
   // 6,850, 7,678 and 7,315 rounds (2.8, 3.5 and 5.8 s; 357,000 to 505,000
   // triangles).
   int max_rounds = 20000;
+  // Deep column tips (classify.cpp, Classifier::deep_column_tips): split the
+  // band leaf beyond the end of an interior column one leaf wide where the
+  // band ahead is a dead end of a channel. Off only to measure it.
+  bool deep_column_tips = true;
   // The cut A B of each acute vertex (acute_cut.hpp; segment indices of the
   // reduced domain) gets evenly sized band leaves: a leaf that A B
   // crosses is split while it is more than cut_base_size_ratio times the

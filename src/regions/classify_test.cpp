@@ -18,7 +18,9 @@
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
 #include "engine_stages.hpp"
+#include "gen/general_gen.hpp"
 #include "regions/acute_cut.hpp"
+#include "regions/ring_band.hpp"
 #include "support/census_domains.hpp"
 #include "support/mesh_verdict.hpp"
 
@@ -141,5 +143,42 @@ TEST(Classify, CutsBesideACrawlMesh) {
   }
 }
 
+// Comb 9442 (offset by 1e6) of a fresh generated set: a column of interior
+// leaves one leaf wide ends 0.33 before the tip of a finger 0.1 wide
+// (Classifier::deep_column_tips). Without the rule the band in the
+// finger's tip has no triangulation; with it the leaf beyond the tip is
+// split, the finer interior runs up the finger, and the whole mesh is
+// nice.
+TEST(ClassifyDeepColumnTips, Comb9442NeedsThem) {
+  const Domain d =
+      testgen::general::generate_general(testgen::general::Family::comb, 9442, testgen::Transform::offset_1e6)
+          .domain();
+  const detail::ValidDomain vd = detail::validate(d);
+  std::size_t leaves[2] = {0, 0};
+  for (const bool rule : {false, true}) {
+    detail::EngineStages stages(vd, quadtree::RefineOptions{});
+    stages.tree.refine();
+    ClassifyOptions options = stages.classify_options();
+    options.deep_column_tips = rule;
+    const Classification cls = classify(stages.tree, options);
+    leaves[rule] = cls.leaves.size();
+    if (rule) {
+      EXPECT_NO_THROW(stages.ring_bands(cls, RingBandOptions{}));
+    } else {
+      try {
+        stages.ring_bands(cls, RingBandOptions{});
+        ADD_FAILURE() << "comb 9442 has a band without the rule: the test lost its case";
+      } catch (const MeshingError& e) {
+        EXPECT_NE(std::string(e.what()).find("no non-obtuse triangulation of the boundary band"),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+  }
+  EXPECT_GT(leaves[1], leaves[0]);
+  const Result r = mesh(d);
+  EXPECT_EQ(testsupport::mesh_problems(d, r, {detail::kMinAngleGuarantee - 1e-7, 90.0 + 2e-7, false}), "");
+  EXPECT_GE(r.report.min_steiner_angle_deg, detail::kMinAngleGuarantee);
+}
 }  // namespace
 }  // namespace nicemesh::regions
