@@ -216,6 +216,8 @@ class Classifier {
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
   void demote_crawl_ends();
+  // The number of n's sides with an interior leaf beside them.
+  int interior_sides(std::uint32_t n);
   // The band leaves beyond deep column tips, with the generation that
   // triggers each (see the definition).
   std::vector<std::pair<std::uint32_t, int>> deep_column_tips();
@@ -283,7 +285,7 @@ class Classifier {
   // whose tests may have changed since they were last looked at.
   std::set<std::uint32_t> coarse_leaves_, tooth_leaves_, vertex_coarse_leaves_;
   std::vector<std::uint32_t> dirty_;
-  std::vector<std::uint32_t> nb_;
+  std::vector<std::uint32_t> nb_, around_;
   // The centre of the cell split last (reported if the rounds run out).
   Point last_split_{};
 };
@@ -637,18 +639,18 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
 // 5120 of the 1,000-run lost their band, and square_with_crack.txt's crawl
 // end dropped from 28.1 to 20.3 degrees). Done once the split rules have
 // settled (as pinches are), so no rule splits around the demoted cells.
+int Classifier::interior_sides(std::uint32_t n) {
+  int sides = 0;
+  for (int s = 0; s < 4; ++s) {
+    qt_.side_neighbours(n, s, around_);
+    if (std::any_of(around_.begin(), around_.end(), [&](std::uint32_t m) { return interior_[m] != 0; }))
+      ++sides;
+  }
+  return sides;
+}
+
 void Classifier::demote_crawl_ends() {
   std::vector<std::uint32_t> ends;
-  std::vector<std::uint32_t> around;
-  const auto interior_sides = [&](std::uint32_t n) {
-    int sides = 0;
-    for (int s = 0; s < 4; ++s) {
-      qt_.side_neighbours(n, s, around);
-      if (std::any_of(around.begin(), around.end(), [&](std::uint32_t m) { return interior_[m] != 0; }))
-        ++sides;
-    }
-    return sides;
-  };
   // leaves_ was just listed (run); a stopped tooth's trigger is at the
   // limit, so every finer interior leaf beside it is a child of the limit
   // generation (tooth_trigger takes the smallest generation among them).
@@ -677,9 +679,9 @@ void Classifier::demote_crawl_ends() {
 // fresh generated sets, a column of cells 0.031 wide ending 0.33 before
 // the tip of a finger 0.1 wide). The tooth rule does not see it (the band
 // leaf beyond the tip has the column's size, no finer interior beside it).
-// Split the band leaf c beyond the end of such a column tip n (an interior
-// leaf of c's size with interior on one side only, the side opposite c)
-// when
+// Split the band leaf c beside such a column tip n (an interior leaf of
+// c's size with interior leaves on one of its sides only; at a column's
+// end that is the side opposite c) when
 // - some child of c could be interior at its size (tooth_candidate),
 // - no input vertex is within c's reach (a column pointing at a vertex
 //   would follow it down to the coordinates' resolution: the census's
@@ -696,16 +698,6 @@ void Classifier::demote_crawl_ends() {
 // census case.
 std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
   std::vector<std::pair<std::uint32_t, int>> out;
-  std::vector<std::uint32_t> around;
-  const auto interior_sides = [&](std::uint32_t n) {
-    int sides = 0;
-    for (int s = 0; s < 4; ++s) {
-      qt_.side_neighbours(n, s, around);
-      if (std::any_of(around.begin(), around.end(), [&](std::uint32_t m) { return interior_[m] != 0; }))
-        ++sides;
-    }
-    return sides;
-  };
   for (std::uint32_t c : qt_.leaves()) {
     if (interior_[c] || !in_domain(c) || !tooth_candidate(c) || !ft_.vertices_near(c).empty()) continue;
     const auto& key = qt_.cells()[c].key;
