@@ -436,8 +436,8 @@ void Classifier::classify_leaves() {
   // run: 2,544 rounds of up to 420,000 leaves), and looking at every leaf
   // in each round took half of its time; the split sets of the first three
   // stages are kept the same way (update_split_sets). leaves_ is the list
-  // of leaves (index order) only where this rebuilt it; the staircase
-  // stage lists them again.
+  // of leaves (index order) only where this rebuilt it; run lists them
+  // again for the column tips and the staircase stage.
   if (reclassify_all_) {
     leaves_ = qt_.leaves();
     interior_.assign(n, 0);
@@ -698,7 +698,7 @@ void Classifier::demote_crawl_ends() {
 // census case.
 std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
   std::vector<std::pair<std::uint32_t, int>> out;
-  for (std::uint32_t c : qt_.leaves()) {
+  for (std::uint32_t c : leaves_) {
     if (interior_[c] || !in_domain(c) || !tooth_candidate(c) || !ft_.vertices_near(c).empty()) continue;
     const auto& key = qt_.cells()[c].key;
     const double g = qt_.size(key);
@@ -733,9 +733,7 @@ bool Classifier::crosses_ring_near(std::uint32_t c, const Point& a, const Point&
   for (std::uint32_t e : ft_.edges_near(up >= 0 ? static_cast<std::uint32_t>(up) : c)) {
     const Point& p = bd.vertices[bd.edges[e].a];
     const Point& q = bd.vertices[bd.edges[e].b];
-    if (geometry::orient2d(a, b, p) * geometry::orient2d(a, b, q) <= 0 &&
-        geometry::orient2d(p, q, a) * geometry::orient2d(p, q, b) <= 0)
-      return true;
+    if (geometry::segment_relation(a, b, p, q) != geometry::SegmentRelation::disjoint) return true;
   }
   return false;
 }
@@ -1042,7 +1040,9 @@ Classification Classifier::run() {
       if (split_all(coarse)) continue;
     }
     // A column of interior leaves one leaf wide that ends in a channel of
-    // band: split the leaf beyond its tip (deep_column_tips).
+    // band: split the leaf beyond its tip (deep_column_tips). The leaves
+    // are listed once for it and the staircase stage.
+    leaves_ = qt_.leaves();
     if (opt_.deep_column_tips) {
       const std::vector<std::pair<std::uint32_t, int>> tips = deep_column_tips();
       std::vector<std::uint32_t> cells;
@@ -1058,7 +1058,6 @@ Classification Classifier::run() {
     std::vector<std::uint32_t> to_split;
     bool matched = false;
     reclassify_all_ = true;  // pinches, pockets and islands change interior_
-    leaves_ = qt_.leaves();
     demote_crawl_ends();
     for (int pass = 0; pass < 200; ++pass) {
       remove_pinches(edges, loops);

@@ -2259,8 +2259,9 @@ BandResult RingBand::run() {
   if (opt_.first_bar_deg > 0 && has_lean_fans())
     if (std::optional<BandResult> lean = run_tier(Tier::lean, best, nullptr)) return std::move(*lean);
   // The full program, and where its best band is below the dense bar (or
-  // it has none) the dense tier, if it has fans to add rays to; the better
-  // band is kept.
+  // it has none) the last tier, if it has fans to add rays to or square
+  // steps to move off centre (the lower chain built again with them); the
+  // better band is kept.
   std::optional<MeshingError> failure;
   float full_best = kUnreached;
   std::optional<BandResult> full = run_tier(Tier::full, full_best, &failure);
