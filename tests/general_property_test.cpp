@@ -473,6 +473,10 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // (classify.cpp, Classifier::deep_column_tips; before, no band in a
   // finger's tip beyond a column one leaf wide).
   cases.insert(cases.end(), {{Family::comb, 3745}, {Family::comb, 9442}});
+  // Stars with holes 11771 of the set of seeds 11000-12428 (scaled by 1e-6)
+  // needs the foot splits of a weak wedge (acute_cut.cpp, kFootSplitTries;
+  // before, the graded wedge of its 61.9-degree cut kept 10.83 degrees).
+  cases.push_back({Family::star_holes, 11771});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -92,18 +92,21 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // p F X and F q X, right-angled at F (within G2's rounding tolerance),
 // whose other angles are those of p and q and their complements, and F is
 // one more far point of the wedge (1823: 30.3 degrees in the wedge after
-// one split). Tried only where the wedge fails on the band's points,
-// on the kFootSplitTries longest intervals whose split keeps G3's bound
-// (mesh_acute_cuts' min_angle_deg), and kept where the smaller of the split's
-// and the wedge's smallest angles is largest; where no single split meshes
-// the wedge, the longest interval is split and the search goes on, up to
-// kMaxFootSplits points. The feet fall where the band's apexes are, not in
-// the middle: with a cut below 70 degrees instead of 60 the census's
-// trapezoid corner of 68 degrees (thirteen intervals, 0.03 of AB at one end
-// and 0.17 at the other) still had no strip after four splits (the 0.17
-// became 0.05 and 0.12), though two midpoint splits would mesh it. With
-// the shorter legs of wide wedges (kWideLegShare) the cut went up to 63
-// degrees, and with kWidestLegShare to 68 (acute_cut.hpp, kCutAcuteBelowDeg).
+// one split). Tried only where the wedge fails on the band's points or
+// keeps less than G3's bound (mesh_acute_cuts' min_angle_deg: stars with
+// holes 11771, scaled by 1e-6, a cut of 61.9 degrees with twelve intervals
+// of 0.035 to 0.18 of AB, where the graded wedge keeps 10.83 degrees and
+// one split 32.56; the mesh would be refused either way, so no mesh that
+// the engine returned changes), on the kFootSplitTries longest intervals
+// whose split keeps that bound, and kept where the smaller of the split's
+// and the wedge's smallest angles is largest and above the wedge's before
+// the split; where no single split meshes a failed wedge, the longest
+// interval is split and the search goes on, up to kMaxFootSplits points. The feet fall where the band's
+// apexes are, not in the middle: with a cut below 70 degrees instead of 60 the census's trapezoid corner of
+// 68 degrees (thirteen intervals, 0.03 of AB at one end and 0.17 at the other) still had no strip after four
+// splits (the 0.17 became 0.05 and 0.12), though two midpoint splits would mesh it. With the shorter legs of
+// wide wedges (kWideLegShare) the cut went up to 63 degrees, and with kWidestLegShare to 68 (acute_cut.hpp,
+// kCutAcuteBelowDeg).
 constexpr std::size_t kFootSplitTries = 8;
 constexpr int kMaxFootSplits = 4;
 
@@ -154,20 +157,24 @@ FootSplit foot_split(const BandResult& band, const TrianglesOnCut& on_cut, const
 }
 
 // The wedge of the cut at v on the band's points `ab`; where it has no
-// strip plan, band triangles on AB are split at the feet of their apexes
-// (see kFootSplitTries), and `band` and `ab` keep the splits made.
+// strip plan or keeps less than min_angle_deg, band triangles on AB are
+// split at the feet of their apexes (see kFootSplitTries), and `band` and
+// `ab` keep the splits made.
 AcuteWedge wedge_with_foot_splits(const Point& v, std::vector<Point>& ab, BandResult& band,
                                   double min_angle_deg) {
   AcuteWedge wedge = acute_vertex_wedge(v, ab);
-  if (wedge.min_angle_off_apex >= 0) return wedge;
+  if (wedge.min_angle_off_apex >= min_angle_deg) return wedge;
   TrianglesOnCut on_cut = triangles_on_cut(band, ab);
-  for (int round = 0; round < kMaxFootSplits && wedge.min_angle_off_apex < 0; ++round) {
+  for (int round = 0; round < kMaxFootSplits && wedge.min_angle_off_apex < min_angle_deg; ++round) {
     std::vector<std::size_t> order(ab.size() - 1);
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
       return length(ab[i], ab[i + 1]) > length(ab[j], ab[j + 1]);
     });
+    // A split must do better than the wedge has (-1 where it failed).
     FootSplit best, longest;
+    best.min_angle = wedge.min_angle_off_apex;
+    const double before = best.min_angle;
     std::size_t best_at = 0, longest_at = 0, tried = 0;
     for (const std::size_t i : order) {
       if (tried == kFootSplitTries) break;
@@ -189,7 +196,9 @@ AcuteWedge wedge_with_foot_splits(const Point& v, std::vector<Point>& ab, BandRe
         wedge = std::move(trial_wedge);
       }
     }
-    // None meshes the wedge alone: split the longest interval and go on.
+    // A weak wedge that no split improves stays (the mesh is refused);
+    // where none meshes a failed wedge, split the longest interval and go on.
+    if (before >= 0 && best.min_angle == before) break;
     if (best.min_angle < 0) {
       best = longest;
       best_at = longest_at;
