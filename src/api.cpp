@@ -7,14 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <nicemesh/nicemesh.hpp>
-#include <unordered_map>
 #include <vector>
 
 #include "domain/valid_domain.hpp"
 #include "engine_stages.hpp"
 #include "geometry/format.hpp"
-#include "geometry/point_key.hpp"
-#include "geometry/predicates.hpp"
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "regions/classify.hpp"
@@ -40,7 +37,6 @@ class StageClock {
   std::chrono::steady_clock::time_point t0_;
 };
 
-using geometry::format_number;
 using geometry::format_point;
 
 // Largest cell side for the size options: interior triangles have edges up
@@ -105,40 +101,11 @@ Result mesh(const Domain& domain, const Options& options) {
   // the corner lies in; at a Steiner point (or an input vertex whose angle is
   // at least c) that is c. Never return a mesh that breaks it.
   if (result.report.min_angle_deg < kMinAngleGuarantee) {
-    std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
+    std::vector<detail::InputCorner> corners;
+    corners.reserve(stages.input_boundary.vertices.size());
     for (std::uint32_t v = 0; v < stages.input_boundary.vertices.size(); ++v)
-      input_angle.emplace(geometry::key_of(stages.input_boundary.vertices[v]),
-                          stages.input_boundary.interior_angle_deg(v));
-    // Name the worst corner (the largest shortfall), not the first one
-    // found: that is where the mesh is furthest from the guarantee.
-    double worst_shortfall = 0, worst_angle = 0;
-    std::size_t below = 0;
-    Point worst_at;
-    for (const auto& t : result.mesh.triangles)
-      for (int q = 0; q < 3; ++q) {
-        const Point& o = result.mesh.vertices[t[q]];
-        const double a = geometry::angle_deg(o, result.mesh.vertices[t[(q + 1) % 3]],
-                                             result.mesh.vertices[t[(q + 2) % 3]]);
-        double bound = kMinAngleGuarantee;
-        const auto it = input_angle.find(geometry::key_of(o));
-        // The corner of an uncut input angle reappears recomputed from
-        // rounded Steiner points on its legs (offset by 1e6, features of
-        // 10: about 1e-8 degrees off); allow G2's 1e-7.
-        if (it != input_angle.end()) bound = std::min(bound, it->second - geometry::kRightAngleToleranceDeg);
-        if (a >= bound) continue;
-        ++below;
-        if (bound - a > worst_shortfall) {
-          worst_shortfall = bound - a;
-          worst_angle = a;
-          worst_at = o;
-        }
-      }
-    if (below > 0)
-      throw MeshingError("could not keep every angle >= " + format_number(kMinAngleGuarantee) +
-                             " degrees: an angle of " + format_number(worst_angle) + " at " +
-                             format_point(worst_at) + " (the worst of " + std::to_string(below) +
-                             (below == 1 ? " corner" : " corners") + " below the bound)",
-                         worst_at);
+      corners.push_back({stages.input_boundary.vertices[v], stages.input_boundary.interior_angle_deg(v)});
+    detail::check_min_angles(result.mesh, corners, kMinAngleGuarantee);
   }
   clock.lap("quality");
   return result;

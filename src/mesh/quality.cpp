@@ -6,7 +6,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <unordered_map>
 
+#include "geometry/format.hpp"
+#include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
 
 namespace nicemesh::detail {
@@ -86,6 +90,35 @@ void compute_quality(const Mesh& mesh, QualityReport& report) {
   report.min_angle_deg = min_angle;
   report.max_angle_deg = max_angle;
   report.min_steiner_angle_deg = min_steiner;
+}
+
+void check_min_angles(const Mesh& mesh, const std::vector<InputCorner>& input_corners, double c) {
+  std::unordered_map<geometry::PointKey, double, geometry::PointKeyHash> input_angle;
+  for (const InputCorner& ic : input_corners) input_angle.emplace(geometry::key_of(ic.p), ic.angle_deg);
+  double worst_shortfall = 0, worst_angle = 0;
+  std::size_t below = 0;
+  Point worst_at;
+  for (const auto& t : mesh.triangles)
+    for (int q = 0; q < 3; ++q) {
+      const Point& o = mesh.vertices[t[q]];
+      const double a = geometry::angle_deg(o, mesh.vertices[t[(q + 1) % 3]], mesh.vertices[t[(q + 2) % 3]]);
+      double bound = c;
+      const auto it = input_angle.find(geometry::key_of(o));
+      if (it != input_angle.end()) bound = std::min(bound, it->second - geometry::kRightAngleToleranceDeg);
+      if (a >= bound) continue;
+      ++below;
+      if (bound - a > worst_shortfall) {
+        worst_shortfall = bound - a;
+        worst_angle = a;
+        worst_at = o;
+      }
+    }
+  if (below > 0)
+    throw MeshingError("could not keep every angle >= " + geometry::format_number(c) +
+                           " degrees: an angle of " + geometry::format_number(worst_angle) + " at " +
+                           geometry::format_point(worst_at) + " (the worst of " + std::to_string(below) +
+                           (below == 1 ? " corner" : " corners") + " below the bound)",
+                       worst_at);
 }
 
 }  // namespace nicemesh::detail
