@@ -271,27 +271,24 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
 }
 
 // The failure policy (issue 3, G6) on a domain the engine cannot mesh with
-// the guarantees: exit 1, a message naming the worst corner and where it
-// is, and no file written. The domain (tests/data/refused) is a generated
-// near-collinear run (offset by 1e6) that the engine refuses today: 35
-// corners fall below 20 degrees, the worst (18.33) is the last in the
-// triangle order (the first is 18.50), and the message must name the
-// worst.
-TEST_F(CliTest, MeshingFailureExitsOneWithTheWorstCornerAndWritesNothing) {
-  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/near_collinear_9052.json";
+// the guarantees: exit 1, a message saying what failed and where, and no
+// file written. The domain (tests/data/refused) is the fuzzer's pentagon
+// whose 58.8-degree corner's cut has 143 band intervals on A B, where no
+// strip plan of the acute wedge fits (fuzz/findings/README.md). Which
+// corner a failed angle check names (the worst, not the first) is
+// CheckMinAngles' test (src/mesh/quality_test.cpp).
+TEST_F(CliTest, MeshingFailureExitsOneWithThePlaceAndWritesNothing) {
+  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/cut_of_143_intervals.json";
   ASSERT_TRUE(fs::exists(input)) << input;
   make_dir("out");
   const RunResult result = run({"mesh", input.string(), "-o", "out/run", "--format", "all"});
   EXPECT_EQ(result.exit_status, 1) << result.err;
   expect_prefixed(result.err);
   EXPECT_NE(result.err.find("meshing failed"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("could not keep every angle >= 20"), std::string::npos) << result.err;
-  // The worst corner (18.33 degrees at (1000015.85, 999955.90)), not the
-  // 18.50 one near (1000015.40, 999956.12) that comes first in the
-  // triangle order.
-  EXPECT_NE(result.err.find("an angle of 18.32"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("at (1000015.8515625, 999955.8984375)"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("the worst of 35 corners"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("could not mesh the cut v A B of the acute vertex at (234, 15)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("143 intervals on A B"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
 }
 

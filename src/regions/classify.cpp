@@ -410,7 +410,8 @@ void Classifier::classify_leaves() {
       if (!reflex && !b.slanted_vertex(v))
         clearance = -1;
       else if (!reflex)
-        clearance = opt_.slanted_convex_clearance;
+        clearance = 180.0 - theta < opt_.nearly_straight_within_deg ? opt_.nearly_straight_convex_clearance
+                                                                    : opt_.slanted_convex_clearance;
       else if (!b.slanted_vertex(v))
         clearance = opt_.reflex_clearance;
       else if (theta - 180.0 < opt_.nearly_straight_within_deg)

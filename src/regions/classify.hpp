@@ -116,6 +116,17 @@ struct ClassifyOptions {
   // census of 611 / shared-data files: 0 (none) 179 / 65 / 608 / 32, 0.75
   // and 1.0 181 / 71 / 608 / 32, 1.5 181 / 70 / 607 / 32.
   double slanted_convex_clearance = 1.0;
+  // ... and within nearly_straight_within_deg of 180 degrees (a convex
+  // vertex of a nearly collinear run), more. With 1.0 such a vertex could
+  // sit one cell below a staircase corner beside a notch of the staircase,
+  // where no band triangle on the corner kept 20 degrees: near-collinear
+  // 9052 of the set of seeds 9000-10428 (18.33 degrees, 35 corners below
+  // 20 at a dozen places along its runs), 13254 and 13379 of the set of
+  // seeds 13000-14428 were refused. 1.25 and 1.4 mesh all three (9052:
+  // smallest angle 27.6); 1.25 moves 11 of the 243 files of
+  // ../shared/data (20 with --boundary-only) by at most 1.5 % of their
+  // triangles and no smallest angle (docs/ENGINE-LOG.md, session 31).
+  double nearly_straight_convex_clearance = 1.25;
   // Classification rounds (each splits something and classifies again) before
   // giving up. The tooth rule refines one generation per round, so a crawl of
   // kToothGenerations (classify.cpp) generations along a thin part takes
