@@ -265,6 +265,18 @@ TEST(GeneralCensus, ObtuseAndReflexVerticesOffTheGrid) {
                      {"reflex 271-359", angles_from(271, 359, 4), kOffGridFloor[6]}});
 }
 
+// Vertices within a degree of straight on either side (classify.hpp,
+// nearly_straight_within_deg: their clearances differ from the other
+// slanted vertices'), which the rows above step over (179 is 1.0 from
+// straight). Session 31: 200 of 200 mesh, the smallest Steiner angle
+// 27.12 (theta 180.95, phi 44), with the nearly straight convex clearance
+// of 1.25 cells as with 1.0 before it.
+TEST(GeneralCensus, NearlyStraightVerticesOffTheGrid) {
+  run_off_grid_rows({{"nearly straight 179.05-180.95",
+                      {179.05, 179.5, 179.9, 179.99, 179.9999, 180.0001, 180.01, 180.1, 180.5, 180.95},
+                      27.1}});
+}
+
 // Squares of side 10 sqrt(2) rotated by alpha (their corners on a circle
 // of radius 10): every right angle rounded either way by a few ulps. They
 // all mesh (regression: below 10 degrees the corners' right angles were
