@@ -101,12 +101,14 @@ EdgeKey edge_key(const Point& p, const Point& q) {
 // whose split keeps that bound, and kept where the smaller of the split's
 // and the wedge's smallest angles is largest and above the wedge's before
 // the split; where no single split meshes a failed wedge, the longest
-// interval is split and the search goes on, up to kMaxFootSplits points. The feet fall where the band's
-// apexes are, not in the middle: with a cut below 70 degrees instead of 60 the census's trapezoid corner of
-// 68 degrees (thirteen intervals, 0.03 of AB at one end and 0.17 at the other) still had no strip after four
-// splits (the 0.17 became 0.05 and 0.12), though two midpoint splits would mesh it. With the shorter legs of
-// wide wedges (kWideLegShare) the cut went up to 63 degrees, and with kWidestLegShare to 68 (acute_cut.hpp,
-// kCutAcuteBelowDeg).
+// interval is split and the search goes on, up to kMaxFootSplits points.
+// The feet fall where the band's apexes are, not in the middle: with a cut
+// below 70 degrees instead of 60 the census's trapezoid corner of 68
+// degrees (thirteen intervals, 0.03 of AB at one end and 0.17 at the
+// other) still had no strip after four splits (the 0.17 became 0.05 and
+// 0.12), though two midpoint splits would mesh it. With the shorter legs
+// of wide wedges (kWideLegShare) the cut went up to 63 degrees, and with
+// kWidestLegShare to 68 (acute_cut.hpp, kCutAcuteBelowDeg).
 constexpr std::size_t kFootSplitTries = 8;
 constexpr int kMaxFootSplits = 4;
 
