@@ -92,11 +92,17 @@ Domain cgshop_simple_polygon_60() {
 // The pipeline's stages as nicemesh::mesh runs them up to the acute wedges
 // (detail::EngineStages), with the given band options; throws what the
 // first failing stage throws. Returns the bands.
-std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options) {
+// `nearly_straight_convex_clearance` >= 0 replaces the classifier's (to
+// rebuild a configuration that its default now avoids).
+std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options,
+                                         double nearly_straight_convex_clearance = -1) {
   const detail::ValidDomain vd = detail::validate(d);
   detail::EngineStages stages(vd, quadtree::RefineOptions{});
   stages.tree.refine();
-  const Classification cls = classify(stages.tree, stages.classify_options());
+  ClassifyOptions classify_options = stages.classify_options();
+  if (nearly_straight_convex_clearance >= 0)
+    classify_options.nearly_straight_convex_clearance = nearly_straight_convex_clearance;
+  const Classification cls = classify(stages.tree, classify_options);
   std::vector<BandResult> bands = stages.ring_bands(cls, std::move(options));
   stages.acute_wedges(bands);
   return bands;
@@ -134,9 +140,10 @@ RingBandOptions without_partners() {
 }
 
 // The smallest angle of the bands that bands_and_wedges builds.
-double smallest_band_angle(const Domain& d, const RingBandOptions& options) {
+double smallest_band_angle(const Domain& d, const RingBandOptions& options,
+                           double nearly_straight_convex_clearance = -1) {
   double smallest = 180;
-  for (const BandResult& band : bands_and_wedges(d, options))
+  for (const BandResult& band : bands_and_wedges(d, options, nearly_straight_convex_clearance))
     for (const auto& t : band.triangles)
       smallest = std::min(smallest, geometry::min_angle_deg(t[0], t[1], t[2]));
   return smallest;
@@ -451,15 +458,22 @@ RingBandOptions without_dense_tier() {
 // has to split the angle at a direction that neither the usual fractions
 // of it nor the nearby staircase vertices' directions give. The full
 // program's best band has an angle below 20 degrees (17.8), so the dense
-// tier runs (ring_band.cpp, run) and its band is above 20; the whole mesh
-// passes.
+// tier runs (ring_band.cpp, run) and its band is above 20. Since session
+// 31 the classifier keeps such a vertex 1.25 cells from the staircase
+// (ClassifyOptions::nearly_straight_convex_clearance) and the full
+// program keeps 26.6 degrees there, so the test rebuilds the
+// configuration with the clearance of 1.0 it had before; the whole mesh
+// (default options) passes.
 TEST(RingBandDenseFans, NearlyStraightVertexBelowAWallGetsTheDenseTier) {
   const Domain d = generated(testgen::general::Family::near_collinear, 3606, testgen::Transform::none);
-  EXPECT_LT(smallest_band_angle(d, without_dense_tier()), detail::kMinAngleGuarantee);
+  constexpr double kClearanceBefore = 1.0;
+  EXPECT_LT(smallest_band_angle(d, without_dense_tier(), kClearanceBefore), detail::kMinAngleGuarantee);
   int dense = 0;
-  for (const BandResult& band : bands_and_wedges(d, RingBandOptions{})) dense += band.dense_fans;
+  for (const BandResult& band : bands_and_wedges(d, RingBandOptions{}, kClearanceBefore))
+    dense += band.dense_fans;
   EXPECT_GE(dense, 1);
-  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}), detail::kMinAngleGuarantee);
+  EXPECT_GE(smallest_band_angle(d, RingBandOptions{}, kClearanceBefore), detail::kMinAngleGuarantee);
+  EXPECT_GE(smallest_band_angle(d, without_dense_tier()), detail::kMinAngleGuarantee);
   expect_nice_mesh(d);
 }
 
