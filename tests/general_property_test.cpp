@@ -477,11 +477,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // needs the foot splits of a weak wedge (acute_cut.cpp, kFootSplitTries;
   // before, the graded wedge of its 61.9-degree cut kept 10.83 degrees).
   cases.push_back({Family::star_holes, 11771});
-  // Near-collinear 9052 (offset by 1e6) of the set of seeds 9000-10428 and
-  // 13254 and 13379 (the latter scaled by 1e-6) of the set of seeds 13000-14428 need
-  // the clearance of nearly straight convex vertices (classify.hpp,
-  // nearly_straight_convex_clearance; before, angles of 18.33, 16.44 and
-  // 16.76 degrees, 35, 70 and 5 corners below 20).
+  // Near-collinear 9052 (offset by 1e6) of the set of seeds 9000-10428
+  // and 13254 and 13379 (the latter scaled by 1e-6) of the set of seeds
+  // 13000-14428 need the clearance of nearly straight convex vertices
+  // (classify.hpp, nearly_straight_convex_clearance; before, angles of
+  // 18.33, 16.44 and 16.76 degrees, 35, 70 and 5 corners below 20).
   cases.insert(
       cases.end(),
       {{Family::near_collinear, 9052}, {Family::near_collinear, 13254}, {Family::near_collinear, 13379}});
