@@ -176,7 +176,7 @@ AcuteWedge wedge_with_foot_splits(const Point& v, std::vector<Point>& ab, BandRe
     // A split must do better than the wedge has (-1 where it failed).
     FootSplit best, longest;
     best.min_angle = wedge.min_angle_off_apex;
-    const double before = best.min_angle;
+    bool improved = false;
     std::size_t best_at = 0, longest_at = 0, tried = 0;
     for (const std::size_t i : order) {
       if (tried == kFootSplitTries) break;
@@ -196,12 +196,13 @@ AcuteWedge wedge_with_foot_splits(const Point& v, std::vector<Point>& ab, BandRe
         best = split;
         best_at = i;
         wedge = std::move(trial_wedge);
+        improved = true;
       }
     }
     // A weak wedge that no split improves stays (the mesh is refused);
     // where none meshes a failed wedge, split the longest interval and go on.
-    if (before >= 0 && best.min_angle == before) break;
-    if (best.min_angle < 0) {
+    if (!improved) {
+      if (wedge.min_angle_off_apex >= 0) break;
       best = longest;
       best_at = longest_at;
     }

@@ -406,18 +406,14 @@ void Classifier::classify_leaves() {
       const bool reflex = b.reflex(v);
       const double theta = b.interior_angle_deg(v);
       corner_extends_[v] = reflex && theta < opt_.corner_extension_below_deg;
+      const bool nearly_straight = std::fabs(theta - 180.0) < opt_.nearly_straight_within_deg;
       double& clearance = vertex_clearance_[v];
-      if (!reflex && !b.slanted_vertex(v))
-        clearance = -1;
+      if (!b.slanted_vertex(v))
+        clearance = reflex ? opt_.reflex_clearance : -1;
       else if (!reflex)
-        clearance = 180.0 - theta < opt_.nearly_straight_within_deg ? opt_.nearly_straight_convex_clearance
-                                                                    : opt_.slanted_convex_clearance;
-      else if (!b.slanted_vertex(v))
-        clearance = opt_.reflex_clearance;
-      else if (theta - 180.0 < opt_.nearly_straight_within_deg)
-        clearance = opt_.nearly_straight_reflex_clearance;
+        clearance = nearly_straight ? opt_.nearly_straight_convex_clearance : opt_.slanted_convex_clearance;
       else
-        clearance = opt_.slanted_reflex_clearance;
+        clearance = nearly_straight ? opt_.nearly_straight_reflex_clearance : opt_.slanted_reflex_clearance;
     }
   }
   const std::size_t n = qt_.cells().size();
