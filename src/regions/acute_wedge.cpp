@@ -64,22 +64,6 @@ double strip_triangle_cot(double b0, double b1, double a, double h) {
   return std::max({p / h, q / h, apex / (h * (p + q))});
 }
 
-// Largest cotangent over the strip between the far line (far) and the near
-// line (near) at distance h, triangulated by the strip rule.
-double strip_cot(const std::vector<double>& far, const std::vector<double>& near, double h) {
-  const std::size_t n = far.size() - 1;
-  double worst = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    worst = std::max(worst, strip_triangle_cot(far[k], far[k + 1], near[k], h));
-    if (worst == kInfeasible) return worst;
-  }
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    worst = std::max(worst, strip_triangle_cot(near[k], near[k + 1], far[k + 1], h));
-    if (worst == kInfeasible) return worst;
-  }
-  return worst;
-}
-
 struct StripPlan {
   double h = 0;
   std::vector<double> near;  // local x of the near points; the ends on the legs
@@ -97,26 +81,63 @@ struct StripPlan {
 // into each interval keeps it as even as the far line allows (25.43).
 constexpr double kNearClamp = 0.2;
 
-// The near points for height h: ends on the legs, interior ones
-// a blend of the uniform spread and the far intervals' midpoints, clamped
-// into the middle of their far interval if clamp > 0 (kNearClamp).
+// Near point k of the n points of a near line from left to right (its
+// ends, on the legs): interior ones a blend of the uniform spread and the
+// far intervals' midpoints, clamped into the middle of their far interval
+// if clamp > 0 (kNearClamp).
+double blended_near_point(const std::vector<double>& far, double left, double right, double blend,
+                          double clamp, std::size_t k) {
+  const std::size_t n = far.size() - 1;
+  if (k == 0) return left;
+  if (k == n - 1) return right;
+  const double uniform = left + (right - left) * static_cast<double>(k) / static_cast<double>(n - 1);
+  const double midpoint = 0.5 * (far[k] + far[k + 1]);
+  const double x = (1 - blend) * uniform + blend * midpoint;
+  if (clamp <= 0) return x;
+  const double l = far[k + 1] - far[k];
+  return std::clamp(x, far[k] + clamp * l, far[k + 1] - clamp * l);
+}
+
+// The near points for height h: ends on the legs, the others by
+// blended_near_point.
 void place_near(const std::vector<double>& far, double y_far, const Legs& legs, double h, double blend,
                 double clamp, std::vector<double>& near) {
   const std::size_t n = far.size() - 1;
   near.resize(n);
   const double y_near = y_far - h;
-  near[0] = -y_near * legs.left;
-  near[n - 1] = y_near * legs.right;
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    const double uniform =
-        near[0] + (near[n - 1] - near[0]) * static_cast<double>(k) / static_cast<double>(n - 1);
-    const double midpoint = 0.5 * (far[k] + far[k + 1]);
-    near[k] = (1 - blend) * uniform + blend * midpoint;
-    if (clamp > 0) {
-      const double l = far[k + 1] - far[k];
-      near[k] = std::clamp(near[k], far[k] + clamp * l, far[k + 1] - clamp * l);
-    }
+  const double left = -y_near * legs.left, right = y_near * legs.right;
+  for (std::size_t k = 0; k < n; ++k) near[k] = blended_near_point(far, left, right, blend, clamp, k);
+}
+
+// Largest cotangent over the strip between the far line and place_near's
+// line at distance h, triangulated by the strip rule, point by point and
+// stopped as soon as a triangle reaches `cap`: the exact value where it is
+// below cap, else some value >= cap. The searches below only compare a strip with the best one
+// so far, and most candidates lose within their first triangles (a wedge
+// of 223 intervals, the fuzzer's cut with its leaves made even: 90 % of
+// its time went into the full evaluations).
+double blended_strip_cot(const std::vector<double>& far, double y_far, const Legs& legs, double h,
+                         double blend, double clamp, double cap) {
+  const std::size_t n = far.size() - 1;
+  const double y_near = y_far - h;
+  const double left = -y_near * legs.left, right = y_near * legs.right;
+  // The right end first: the end triangles, whose near points are fixed on
+  // the legs, are most often the worst, and the left end comes first below.
+  double worst = 0, previous = 0;
+  if (n >= 2) {
+    const double before_end = blended_near_point(far, left, right, blend, clamp, n - 2);
+    worst = std::max(strip_triangle_cot(far[n - 1], far[n], right, h),
+                     strip_triangle_cot(before_end, right, far[n - 1], h));
+    if (worst >= cap) return worst;
   }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = blended_near_point(far, left, right, blend, clamp, k);
+    worst = std::max(worst, strip_triangle_cot(far[k], far[k + 1], t, h));
+    if (k > 0) worst = std::max(worst, strip_triangle_cot(previous, t, far[k], h));
+    if (worst >= cap) return worst;
+    previous = t;
+  }
+  return worst;
 }
 
 // The grid of heights below the far line: a geometric range of the far
@@ -145,18 +166,17 @@ std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y
   if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
   const int families = n <= 2 ? 1 : 2;
   std::vector<StripPlan> best(static_cast<std::size_t>(blend_count * families));
-  StripPlan trial;
   for (const double h : strip_heights(far, y_far, legs, height_count)) {
     for (int slot_index = 0; slot_index < blend_count * families; ++slot_index) {
       const int b = slot_index % blend_count;
       const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
-      place_near(far, y_far, legs, h, blend, slot_index < blend_count ? 0.0 : kNearClamp, trial.near);
-      const double cot = strip_cot(far, trial.near, h);
+      const double clamp = slot_index < blend_count ? 0.0 : kNearClamp;
       StripPlan& slot = best[static_cast<std::size_t>(slot_index)];
+      const double cot = blended_strip_cot(far, y_far, legs, h, blend, clamp, slot.cot);
       if (cot < slot.cot) {
         slot.cot = cot;
         slot.h = h;
-        slot.near = trial.near;
+        place_near(far, y_far, legs, h, blend, clamp, slot.near);
       }
     }
   }
@@ -165,16 +185,39 @@ std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y
   return best;
 }
 
+// The smallest cotangent of strips_per_blend's plans, or, once one is at
+// most `enough`, some cotangent <= enough (the caller takes the larger of
+// this and `enough`); kInfeasible if no strip is feasible.
+double best_strip_cot(const std::vector<double>& far, double y_far, const Legs& legs, int height_count,
+                      int blend_count, double enough) {
+  const std::size_t n = far.size() - 1;
+  if (n <= 2) blend_count = 1;
+  const int families = n <= 2 ? 1 : 2;
+  double best = kInfeasible;
+  for (const double h : strip_heights(far, y_far, legs, height_count))
+    for (int slot_index = 0; slot_index < blend_count * families; ++slot_index) {
+      const int b = slot_index % blend_count;
+      const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
+      const double clamp = slot_index < blend_count ? 0.0 : kNearClamp;
+      best = std::min(best, blended_strip_cot(far, y_far, legs, h, blend, clamp, best));
+      if (best <= enough) return best;
+    }
+  return best;
+}
+
 // The worst cotangent of the remaining strips below the far line when each
 // next one is chosen looking `depth` strips ahead (coarse grids); 0 when
-// only the apex triangle is left (its angles off the apex are >= 45).
-double remaining_cot(const std::vector<double>& far, double y_far, const Legs& legs, int depth) {
+// only the apex triangle is left (its angles off the apex are >= 45). At
+// depth 0 the next strip alone, and only as far as it is above `enough`
+// (the result is exact where it exceeds enough, else some value <= enough).
+double remaining_cot(const std::vector<double>& far, double y_far, const Legs& legs, int depth,
+                     double enough = 0) {
   if (far.size() <= 2) return 0;
+  if (depth == 0) return best_strip_cot(far, y_far, legs, 16, 6, enough);
   double best = kInfeasible;
   for (const StripPlan& plan : strips_per_blend(far, y_far, legs, 16, 6)) {
     if (plan.cot >= best) break;  // sorted: no later plan can do better
-    const double ahead = depth > 0 ? remaining_cot(plan.near, y_far - plan.h, legs, depth - 1) : 0;
-    best = std::min(best, std::max(plan.cot, ahead));
+    best = std::min(best, std::max(plan.cot, remaining_cot(plan.near, y_far - plan.h, legs, depth - 1)));
   }
   return best;
 }
@@ -187,7 +230,7 @@ std::vector<StripPlan> candidate_strips(const std::vector<double>& far, double y
   std::vector<StripPlan> plans = strips_per_blend(far, y_far, legs, 48, 11);
   std::vector<std::pair<double, std::size_t>> order;
   for (std::size_t i = 0; i < plans.size(); ++i) {
-    const double ahead = remaining_cot(plans[i].near, y_far - plans[i].h, legs, kLookahead - 1);
+    const double ahead = remaining_cot(plans[i].near, y_far - plans[i].h, legs, kLookahead - 1, plans[i].cot);
     order.emplace_back(std::max(plans[i].cot, ahead), i);
   }
   std::sort(order.begin(), order.end());
