@@ -485,6 +485,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   cases.insert(
       cases.end(),
       {{Family::near_collinear, 9052}, {Family::near_collinear, 13254}, {Family::near_collinear, 13379}});
+  // Stars with holes 17013 and 17635 (offset by 1e6) of the set of seeds
+  // 17000-18428 need the pockets at a reflex vertex's clearance demoted
+  // (classify.cpp, Classifier::demote_pocket_flanks; before, no band past
+  // the mouth of a pocket one leaf deep).
+  cases.insert(cases.end(), {{Family::star_holes, 17013}, {Family::star_holes, 17635}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

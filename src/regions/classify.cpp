@@ -216,6 +216,7 @@ class Classifier {
   std::vector<std::vector<std::uint32_t>> link(const std::vector<StairEdge>& edges,
                                                std::vector<Point>& pinches);
   void demote_crawl_ends();
+  void demote_pocket_flanks();
   // The number of n's sides with an interior leaf beside them.
   int interior_sides(std::uint32_t n);
   // The band leaves beyond deep column tips, with the generation that
@@ -664,6 +665,44 @@ void Classifier::demote_crawl_ends() {
   for (std::uint32_t n : ends) interior_[n] = 0;
 }
 
+// Pockets at the clearance of slanted vertices. Around a reflex slanted
+// vertex the band takes the leaves within 1.5 sides of it (ClassifyOptions,
+// the vertex clearances), and where the edge of that disc runs along a
+// column of leaves it can leave a band leaf with interior on three sides
+// (a pocket one leaf deep, open towards the vertex) beside an interior
+// leaf of its size with interior on one side only (a leaf hanging into
+// the band). Stars with holes 17013 and 17635 of the sixth fresh set of
+// generated domains (reflex vertices of 326 and 319 degrees, leaves of
+// 1/64 and 1/32): the clearance disc cut one leaf of a column off and left
+// the leaves on either side of it interior; no band triangle reaches the
+// back of the pocket from the ring ("no non-obtuse triangulation of the
+// boundary band past the staircase point" at the pocket's mouth). Demote
+// the hanging leaf: the pocket joins the band beside it and the staircase
+// runs up the column's side as a wall. Done once, with the crawl ends (a
+// leaf that the demotion leaves hanging stays), and only at pockets with a
+// reflex vertex of a ring with slanted edges in their lists (rect_band's
+// rings keep their staircases).
+void Classifier::demote_pocket_flanks() {
+  const auto& bd = ft_.boundary();
+  std::vector<std::uint32_t> flanks;
+  for (std::uint32_t c : leaves_) {
+    if (interior_[c] || !in_domain(c)) continue;
+    const auto near = ft_.vertices_near(c);
+    if (std::none_of(near.begin(), near.end(), [&](std::uint32_t v) {
+          return bd.reflex(v) && general_ring_[bd.edges[bd.next_edge[v]].ring];
+        }))
+      continue;
+    if (interior_sides(c) != 3) continue;
+    const std::uint32_t level = qt_.cells()[c].key.level;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(c, s, nb_);
+      for (std::uint32_t n : nb_)
+        if (interior_[n] && qt_.cells()[n].key.level == level && interior_sides(n) <= 1) flanks.push_back(n);
+    }
+  }
+  for (std::uint32_t n : flanks) interior_[n] = 0;
+}
+
 // Deep column tips. Where a thin finger of the domain (a comb's tooth) is a
 // little more than three cells of some size wide, the interior can be a
 // column one leaf wide up its middle that ends well before the finger's
@@ -1056,6 +1095,7 @@ Classification Classifier::run() {
     bool matched = false;
     reclassify_all_ = true;  // pinches, pockets and islands change interior_
     demote_crawl_ends();
+    demote_pocket_flanks();
     for (int pass = 0; pass < 200; ++pass) {
       remove_pinches(edges, loops);
       if (match(edges, loops, ring_loop, to_split)) {
