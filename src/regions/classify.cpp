@@ -1095,7 +1095,7 @@ Classification Classifier::run() {
     bool matched = false;
     reclassify_all_ = true;  // pinches, pockets and islands change interior_
     demote_crawl_ends();
-    demote_pocket_flanks();
+    if (opt_.demote_pocket_flanks) demote_pocket_flanks();
     for (int pass = 0; pass < 200; ++pass) {
       remove_pinches(edges, loops);
       if (match(edges, loops, ring_loop, to_split)) {

@@ -142,6 +142,11 @@ struct ClassifyOptions {
   // band leaf beyond the end of an interior column one leaf wide where the
   // band ahead is a dead end of a channel. Off only to measure it.
   bool deep_column_tips = true;
+  // Pockets at a reflex vertex's clearance (classify.cpp,
+  // Classifier::demote_pocket_flanks): demote an interior leaf hanging into
+  // the band beside a band leaf with interior on three sides. Off only to
+  // measure it.
+  bool demote_pocket_flanks = true;
   // The cut A B of each acute vertex (acute_cut.hpp; segment indices of the
   // reduced domain) gets evenly sized band leaves: a leaf that A B
   // crosses is split while it is more than cut_base_size_ratio times the

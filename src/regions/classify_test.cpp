@@ -180,5 +180,52 @@ TEST(ClassifyDeepColumnTips, Comb9442NeedsThem) {
   EXPECT_EQ(testsupport::mesh_problems(d, r, {detail::kMinAngleGuarantee - 1e-7, 90.0 + 2e-7, false}), "");
   EXPECT_GE(r.report.min_steiner_angle_deg, detail::kMinAngleGuarantee);
 }
+
+// Stars with holes 17013 and 17635 (offset by 1e6) of the sixth fresh
+// generated set: the clearance disc of a reflex vertex (326 and 319
+// degrees) leaves a band leaf with interior on three sides beside a leaf
+// hanging into the band (Classifier::demote_pocket_flanks). Without the
+// rule the ring's band has no triangulation past the pocket; with it the
+// hanging leaf is band, and the whole mesh is nice.
+TEST(ClassifyPocketFlanks, Stars17013And17635NeedThem) {
+  for (const std::uint64_t seed : {17013, 17635}) {
+    SCOPED_TRACE(seed);
+    const Domain d = testgen::general::generate_general(testgen::general::Family::star_holes, seed).domain();
+    const detail::ValidDomain vd = detail::validate(d);
+    std::size_t interior[2] = {0, 0};
+    for (const bool rule : {false, true}) {
+      detail::EngineStages stages(vd, quadtree::RefineOptions{});
+      stages.tree.refine();
+      ClassifyOptions options = stages.classify_options();
+      options.demote_pocket_flanks = rule;
+      const Classification cls = classify(stages.tree, options);
+      for (const std::uint32_t c : cls.leaves) interior[rule] += cls.interior[c];
+      if (rule) {
+        EXPECT_NO_THROW(stages.ring_bands(cls, RingBandOptions{}));
+      } else {
+        try {
+          stages.ring_bands(cls, RingBandOptions{});
+          ADD_FAILURE() << "the domain has a band without the rule: the test lost its case";
+        } catch (const MeshingError& e) {
+          EXPECT_NE(std::string(e.what()).find("no non-obtuse triangulation of the boundary band"),
+                    std::string::npos)
+              << e.what();
+        }
+      }
+    }
+    EXPECT_LT(interior[1], interior[0]);
+    // G3: every Steiner angle >= c, an input angle (17013 has one of 19.87
+    // degrees) whole less rounding; G2 within its tolerance.
+    const detail::Boundary input(vd);
+    double smallest_input = 180;
+    for (std::uint32_t v = 0; v < input.vertices.size(); ++v)
+      smallest_input = std::min(smallest_input, input.interior_angle_deg(v));
+    const Result r = mesh(d);
+    EXPECT_EQ(testsupport::mesh_problems(
+                  d, r, {std::min(detail::kMinAngleGuarantee, smallest_input) - 1e-7, 90.0 + 2e-7, false}),
+              "");
+    EXPECT_GE(r.report.min_steiner_angle_deg, detail::kMinAngleGuarantee);
+  }
+}
 }  // namespace
 }  // namespace nicemesh::regions
