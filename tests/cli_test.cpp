@@ -272,23 +272,27 @@ TEST_F(CliTest, FailedRunLeavesEarlierOutputsUntouched) {
 
 // The failure policy (issue 3, G6) on a domain the engine cannot mesh with
 // the guarantees: exit 1, a message saying what failed and where, and no
-// file written. The domain (tests/data/refused) is the fuzzer's pentagon
-// whose 58.8-degree corner's cut has 143 band intervals on A B, where no
-// strip plan of the acute wedge fits (fuzz/findings/README.md). Which
+// file written. The domain (tests/data/refused) is a square at offset 1e6
+// with a notch 4.7e-10 wide: its cells would have to be finer than the
+// coordinates' spacing there (no known domain within issue 3's range is
+// refused since session 32; the fuzzer's cut of 143 intervals, this
+// test's domain before, meshes since the even-leaves cap is 1,024). Which
 // corner a failed angle check names (the worst, not the first) is
 // CheckMinAngles' test (src/mesh/quality_test.cpp).
 TEST_F(CliTest, MeshingFailureExitsOneWithThePlaceAndWritesNothing) {
-  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/cut_of_143_intervals.json";
+  const fs::path input =
+      fs::path(NICEMESH_SOURCE_DIR) / "tests/data/refused/notch_below_coordinate_resolution.json";
   ASSERT_TRUE(fs::exists(input)) << input;
   make_dir("out");
   const RunResult result = run({"mesh", input.string(), "-o", "out/run", "--format", "all"});
   EXPECT_EQ(result.exit_status, 1) << result.err;
   expect_prefixed(result.err);
   EXPECT_NE(result.err.find("meshing failed"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("could not mesh the cut v A B of the acute vertex at (234, 15)"),
-            std::string::npos)
+  EXPECT_NE(
+      result.err.find("the quadtree would need cells smaller than the coordinates can represent exactly "
+                      "near (1000005.000000, 1000010.000000)"),
+      std::string::npos)
       << result.err;
-  EXPECT_NE(result.err.find("143 intervals on A B"), std::string::npos) << result.err;
   EXPECT_TRUE(fs::is_empty(dir_ / "out")) << "a failed run left files behind";
 }
 

@@ -867,13 +867,19 @@ std::vector<std::uint32_t> Classifier::island_mouth(const std::vector<StairEdge>
 // 200, 160,000 in 3.9 s at 400, 640,000 in 16 s at 800), and the evened
 // cuts get about half an interval per smallest leaf of their length (104
 // on the cut above, 218 of its smallest leaves long), hence
-// cut_base_max_cells (512). With 256, a later fuzz run's corpus of 727
+// cut_base_max_cells (512 until session 32). With 256, a later fuzz run's corpus of 727
 // (644 meshed) kept 3 refused, two of them quadrilaterals at offset 1e6
 // whose cuts are 266 and 416 of their smallest leaves long (14.4 degrees;
 // "could not mesh the cut", 81 intervals); with 512 both mesh (27.9 and
 // 27.0 degrees, 35,990 and 50,247 triangles, under 0.5 s). A fuzzed
-// 58.8-degree corner whose cut is 516 long stays refused (143 intervals;
-// evened, it has 377 leaves on A B and 19.1 degrees beside B). A ratio of
+// 58.8-degree corner whose cut is 516 long stayed refused (143 intervals;
+// evened, 377 leaves on A B, 223 intervals and 19.12 degrees in the wedge,
+// 20.24 with the foot splits of weak wedges, but 43 s for their 32 wedge
+// builds); since the blended strips stop at the best strip so far
+// (acute_wedge.cpp, blended_strip_cot: 8 s, the same mesh) the cap is
+// 1,024, and it meshes. The larger cap changes no mesh of ../shared/data
+// (243 files, with and without --boundary-only) or of the fuzzer's
+// corpus of session 32 (1,106 domains, 980 of them valid). A ratio of
 // 1 (every leaf on A B of the smallest size; session 26) raised a
 // 67-degree corner of the census's vertices off the grid from 21.9 to
 // 25.8 degrees and left the 37 CGAL-table files as they were, but on the

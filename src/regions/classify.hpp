@@ -161,7 +161,7 @@ struct ClassifyOptions {
   // Classifier::uneven_cut_base_leaves).
   std::vector<std::uint32_t> wide_cut_segments;
   double wide_cut_base_size_ratio = 1.0;
-  double cut_base_max_cells = 512.0;
+  double cut_base_max_cells = 1024.0;
 };
 
 // Classifies the leaves, removes pinches (interior cells that meet only at a
