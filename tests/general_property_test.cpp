@@ -488,8 +488,12 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // Stars with holes 17013 and 17635 (offset by 1e6) of the set of seeds
   // 17000-18428 need the pockets at a reflex vertex's clearance demoted
   // (classify.cpp, Classifier::demote_pocket_flanks; before, no band past
-  // the mouth of a pocket one leaf deep).
-  cases.insert(cases.end(), {{Family::star_holes, 17013}, {Family::star_holes, 17635}});
+  // the mouth of a pocket one leaf deep), and spiral 1923 of the long run
+  // needs that rule kept to vertices of 270 degrees or more
+  // (ClassifyOptions::pocket_flanks_from_deg; at every reflex vertex, 14.3
+  // degrees beside a 95-degree corner).
+  cases.insert(cases.end(),
+               {{Family::star_holes, 17013}, {Family::star_holes, 17635}, {Family::spiral, 1923}});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -358,6 +358,13 @@ int Classifier::compute_side_away_from_boundary(std::uint32_t c) const {
   return vy > 0 ? quadtree::kBottom : quadtree::kTop;
 }
 
+// Distance from p to the closed square [lo, lo + g]^2.
+double distance_to_square(const Point& p, const Point& lo, double g) {
+  const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
+  const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
+  return std::hypot(dx, dy);
+}
+
 bool Classifier::raw_interior(std::uint32_t c) {
   return cached(raw_interior_, c, [&] {
     const auto& b = ft_.boundary();
@@ -371,9 +378,7 @@ bool Classifier::raw_interior(std::uint32_t c) {
       for (std::uint32_t v : ft_.vertices_near(c)) {
         if (vertex_clearance_[v] < 0) continue;  // a convex corner of axis-parallel edges
         const Point& p = b.vertices[v];
-        const double dx = std::max({lo.x - p.x, 0.0, p.x - lo.x - g});
-        const double dy = std::max({lo.y - p.y, 0.0, p.y - lo.y - g});
-        if (std::hypot(dx, dy) < vertex_clearance_[v] * g) in = false;
+        if (distance_to_square(p, lo, g) < vertex_clearance_[v] * g) in = false;
         if (!corner_extends_[v]) continue;
         // The two edges continued through the vertex into the domain count
         // as edges for the clearance, so that the staircase turns the corner
@@ -679,21 +684,36 @@ void Classifier::demote_crawl_ends() {
 // boundary band past the staircase point" at the pocket's mouth). Demote
 // the hanging leaf: the pocket joins the band beside it and the staircase
 // runs up the column's side as a wall. Done once, with the crawl ends (a
-// leaf that the demotion leaves hanging stays), and only at pockets with a
-// reflex vertex of a ring with slanted edges in their lists (rect_band's
-// rings keep their staircases).
+// leaf that the demotion leaves hanging stays), and only at pockets within
+// the clearance of a reflex slanted vertex of 270 degrees or more
+// (ClassifyOptions::pocket_flanks_from_deg; rect_band's rings keep their
+// staircases), where the disc wraps around the vertex. Wider rules were
+// measured and not kept: at any pocket beside a hanging leaf, a convex
+// corner of CG:SHOP simple-polygon-exterior_150_c5de53a9
+// (--boundary-only) went from 33.7 to 25.4 degrees; at pockets within the
+// clearance of any reflex slanted vertex, four files of ../shared/data
+// changed (pockets at vertices of 180.2 to 218.9 degrees) and spiral 1923
+// of the long run, pockets at vertices of 190.5 to 198.6 degrees beside a
+// 95-degree corner, had no band above 14.3 degrees (refused).
 void Classifier::demote_pocket_flanks() {
   const auto& bd = ft_.boundary();
   std::vector<std::uint32_t> flanks;
   for (std::uint32_t c : leaves_) {
     if (interior_[c] || !in_domain(c)) continue;
+    // The pocket lies within the clearance of a sharp reflex slanted
+    // vertex (which is why it is band).
+    const auto& key = qt_.cells()[c].key;
+    const double g = qt_.size(key);
+    const Point lo = qt_.lower_left(key);
     const auto near = ft_.vertices_near(c);
     if (std::none_of(near.begin(), near.end(), [&](std::uint32_t v) {
-          return bd.reflex(v) && general_ring_[bd.edges[bd.next_edge[v]].ring];
+          return bd.reflex(v) && bd.slanted_vertex(v) &&
+                 bd.interior_angle_deg(v) >= opt_.pocket_flanks_from_deg &&
+                 distance_to_square(bd.vertices[v], lo, g) < vertex_clearance_[v] * g;
         }))
       continue;
     if (interior_sides(c) != 3) continue;
-    const std::uint32_t level = qt_.cells()[c].key.level;
+    const std::uint32_t level = key.level;
     for (int s = 0; s < 4; ++s) {
       qt_.side_neighbours(c, s, nb_);
       for (std::uint32_t n : nb_)

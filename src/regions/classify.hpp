@@ -144,9 +144,11 @@ struct ClassifyOptions {
   bool deep_column_tips = true;
   // Pockets at a reflex vertex's clearance (classify.cpp,
   // Classifier::demote_pocket_flanks): demote an interior leaf hanging into
-  // the band beside a band leaf with interior on three sides. Off only to
-  // measure it.
+  // the band beside a band leaf with interior on three sides, where the
+  // band leaf is within the clearance of a reflex slanted vertex of at
+  // least pocket_flanks_from_deg. Off only to measure it.
   bool demote_pocket_flanks = true;
+  double pocket_flanks_from_deg = 270.0;
   // The cut A B of each acute vertex (acute_cut.hpp; segment indices of the
   // reduced domain) gets evenly sized band leaves: a leaf that A B
   // crosses is split while it is more than cut_base_size_ratio times the
