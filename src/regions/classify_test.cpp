@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -84,6 +85,53 @@ double worst_cut_base_ratio(const Domain& d, CutRule rule) {
   return worst;
 }
 
+// With a classifier rule on, the program finds every ring band; with it
+// off, some ring has none ("no non-obtuse triangulation of the boundary
+// band"), else the test has lost its case.
+void expect_bands_only_with_the_rule(const detail::EngineStages& stages, const Classification& cls,
+                                     bool rule) {
+  if (rule) {
+    EXPECT_NO_THROW(stages.ring_bands(cls, RingBandOptions{}));
+    return;
+  }
+  try {
+    stages.ring_bands(cls, RingBandOptions{});
+    ADD_FAILURE() << "the domain has its bands without the rule: the test lost its case";
+  } catch (const MeshingError& e) {
+    EXPECT_NE(std::string(e.what()).find("no non-obtuse triangulation of the boundary band"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Classifies vd with the engine's options and a rule off, then on
+// (set_rule(options, on)); checks that the bands need the rule and returns
+// measure(classification) without and with it.
+template <class SetRule, class Measure>
+std::array<std::size_t, 2> classify_without_and_with(const detail::ValidDomain& vd, SetRule set_rule,
+                                                     Measure measure) {
+  std::array<std::size_t, 2> out{};
+  for (const bool rule : {false, true}) {
+    detail::EngineStages stages(vd, quadtree::RefineOptions{});
+    stages.tree.refine();
+    ClassifyOptions options = stages.classify_options();
+    set_rule(options, rule);
+    const Classification cls = classify(stages.tree, options);
+    out[rule] = measure(cls);
+    expect_bands_only_with_the_rule(stages, cls, rule);
+  }
+  return out;
+}
+
+// The smallest interior angle of the domain's input vertices (degrees).
+double smallest_input_angle(const detail::ValidDomain& vd) {
+  const detail::Boundary input(vd);
+  double smallest = 180;
+  for (std::uint32_t v = 0; v < input.vertices.size(); ++v)
+    smallest = std::min(smallest, input.interior_angle_deg(v));
+  return smallest;
+}
+
 TEST(Classify, CutBaseLeavesStayWithinTwiceTheSmallest) {
   for (const Domain& d : fuzzed_domains()) {
     // Without the rule the crawl's small cells meet coarse ones on A B.
@@ -128,13 +176,8 @@ TEST(Classify, CutsBesideACrawlMesh) {
     const Result r = nicemesh::mesh(d);
     // G3: the smallest input angle stays whole (less rounding), every
     // Steiner angle >= 20.
-    const detail::ValidDomain vd = detail::validate(d);
-    const detail::Boundary input(vd);
-    double smallest_input = 180;
-    for (std::uint32_t v = 0; v < input.vertices.size(); ++v)
-      smallest_input = std::min(smallest_input, input.interior_angle_deg(v));
     testsupport::MeshBounds bounds;
-    bounds.min_angle = std::min(20.0, smallest_input) - 1e-7;
+    bounds.min_angle = std::min(20.0, smallest_input_angle(detail::validate(d))) - 1e-7;
     // G2 within its rounding tolerance of 1e-7 degrees (the exact checker
     // decides); the report's floating-point angles may show a few ulps more.
     bounds.max_angle = 90.0 + 2e-7;
@@ -154,27 +197,9 @@ TEST(ClassifyDeepColumnTips, Comb9442NeedsThem) {
       testgen::general::generate_general(testgen::general::Family::comb, 9442, testgen::Transform::offset_1e6)
           .domain();
   const detail::ValidDomain vd = detail::validate(d);
-  std::size_t leaves[2] = {0, 0};
-  for (const bool rule : {false, true}) {
-    detail::EngineStages stages(vd, quadtree::RefineOptions{});
-    stages.tree.refine();
-    ClassifyOptions options = stages.classify_options();
-    options.deep_column_tips = rule;
-    const Classification cls = classify(stages.tree, options);
-    leaves[rule] = cls.leaves.size();
-    if (rule) {
-      EXPECT_NO_THROW(stages.ring_bands(cls, RingBandOptions{}));
-    } else {
-      try {
-        stages.ring_bands(cls, RingBandOptions{});
-        ADD_FAILURE() << "comb 9442 has a band without the rule: the test lost its case";
-      } catch (const MeshingError& e) {
-        EXPECT_NE(std::string(e.what()).find("no non-obtuse triangulation of the boundary band"),
-                  std::string::npos)
-            << e.what();
-      }
-    }
-  }
+  const auto leaves = classify_without_and_with(
+      vd, [](ClassifyOptions& o, bool on) { o.deep_column_tips = on; },
+      [](const Classification& cls) { return cls.leaves.size(); });
   EXPECT_GT(leaves[1], leaves[0]);
   const Result r = mesh(d);
   EXPECT_EQ(testsupport::mesh_problems(d, r, {detail::kMinAngleGuarantee - 1e-7, 90.0 + 2e-7, false}), "");
@@ -192,38 +217,22 @@ TEST(ClassifyPocketFlanks, Stars17013And17635NeedThem) {
     SCOPED_TRACE(seed);
     const Domain d = testgen::general::generate_general(testgen::general::Family::star_holes, seed).domain();
     const detail::ValidDomain vd = detail::validate(d);
-    std::size_t interior[2] = {0, 0};
-    for (const bool rule : {false, true}) {
-      detail::EngineStages stages(vd, quadtree::RefineOptions{});
-      stages.tree.refine();
-      ClassifyOptions options = stages.classify_options();
-      options.demote_pocket_flanks = rule;
-      const Classification cls = classify(stages.tree, options);
-      for (const std::uint32_t c : cls.leaves) interior[rule] += cls.interior[c];
-      if (rule) {
-        EXPECT_NO_THROW(stages.ring_bands(cls, RingBandOptions{}));
-      } else {
-        try {
-          stages.ring_bands(cls, RingBandOptions{});
-          ADD_FAILURE() << "the domain has a band without the rule: the test lost its case";
-        } catch (const MeshingError& e) {
-          EXPECT_NE(std::string(e.what()).find("no non-obtuse triangulation of the boundary band"),
-                    std::string::npos)
-              << e.what();
-        }
-      }
-    }
+    const auto interior = classify_without_and_with(
+        vd, [](ClassifyOptions& o, bool on) { o.demote_pocket_flanks = on; },
+        [](const Classification& cls) {
+          std::size_t count = 0;
+          for (const std::uint32_t c : cls.leaves) count += cls.interior[c];
+          return count;
+        });
     EXPECT_LT(interior[1], interior[0]);
     // G3: every Steiner angle >= c, an input angle (17013 has one of 19.87
     // degrees) whole less rounding; G2 within its tolerance.
-    const detail::Boundary input(vd);
-    double smallest_input = 180;
-    for (std::uint32_t v = 0; v < input.vertices.size(); ++v)
-      smallest_input = std::min(smallest_input, input.interior_angle_deg(v));
     const Result r = mesh(d);
-    EXPECT_EQ(testsupport::mesh_problems(
-                  d, r, {std::min(detail::kMinAngleGuarantee, smallest_input) - 1e-7, 90.0 + 2e-7, false}),
-              "");
+    EXPECT_EQ(
+        testsupport::mesh_problems(
+            d, r,
+            {std::min(detail::kMinAngleGuarantee, smallest_input_angle(vd)) - 1e-7, 90.0 + 2e-7, false}),
+        "");
     EXPECT_GE(r.report.min_steiner_angle_deg, detail::kMinAngleGuarantee);
   }
 }
