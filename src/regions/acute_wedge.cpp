@@ -112,10 +112,10 @@ void place_near(const std::vector<double>& far, double y_far, const Legs& legs, 
 // Largest cotangent over the strip between the far line and place_near's
 // line at distance h, triangulated by the strip rule, point by point and
 // stopped as soon as a triangle reaches `cap`: the exact value where it is
-// below cap, else some value >= cap. The searches below only compare a strip with the best one
-// so far, and most candidates lose within their first triangles (a wedge
-// of 223 intervals, the fuzzer's cut with its leaves made even: 90 % of
-// its time went into the full evaluations).
+// below cap, else some value >= cap. The searches below only compare a
+// strip with the best one so far, and most candidates lose within their
+// first triangles (a wedge of 223 intervals, the fuzzer's cut with its
+// leaves made even: 90 % of its time went into the full evaluations).
 double blended_strip_cot(const std::vector<double>& far, double y_far, const Legs& legs, double h,
                          double blend, double clamp, double cap) {
   const std::size_t n = far.size() - 1;
