@@ -80,6 +80,7 @@ Result mesh(const Domain& domain, const Options& options) {
   // wedges join it at the end, on the points its bands put on each cut.
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
+  ro.max_cells = options.max_cells;
   detail::EngineStages stages(vd, ro);
   stages.tree.refine();
   clock.lap("quadtree");

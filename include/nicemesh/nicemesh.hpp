@@ -62,6 +62,13 @@ struct Options {
   double max_size = 0;
   // Collect per-stage timings in the report (cheap; on by default).
   bool timings = true;
+  // Most quadtree cells the engine may make (0: no limit). Past it the run
+  // fails with MeshingError at the cell it was splitting, instead of
+  // running out of memory on features far thinner than they are long (a
+  // slot 1e-9 wide and 5 long would need about 5e10 cells). The tree takes
+  // about 56 bytes a cell (400 million cells: 22.4 GB at the peak), so the
+  // default stops at about 5.6 GB, room for tens of millions of triangles.
+  std::size_t max_cells = 100'000'000;
 };
 
 // Mesh edges that lie on input segments, with the segment's marker.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/format.hpp"
+
 namespace nicemesh::quadtree {
 
 namespace {
@@ -74,6 +76,14 @@ std::array<std::uint32_t, 4> Quadtree::split(std::uint32_t c) {
     throw MeshingError("the quadtree would need cells smaller than the coordinates can represent exactly near (" +
                            std::to_string(p.x) + ", " + std::to_string(p.y) +
                            "): features too small relative to the coordinate magnitude",
+                       p);
+  }
+  if (max_cells_ > 0 && cells_.size() + 4 > max_cells_) {
+    const Point p = lower_left(k);
+    throw MeshingError("the quadtree would need more than " + std::to_string(max_cells_) +
+                           " cells (Options::max_cells), splitting a cell of side " +
+                           geometry::format_number(level_size_[k.level]) + " at " +
+                           geometry::format_point(p) + ": features too thin for their length",
                        p);
   }
   const auto first = static_cast<std::uint32_t>(cells_.size());

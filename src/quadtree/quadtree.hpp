@@ -75,6 +75,8 @@ class Quadtree {
   double root_size() const { return root_size_; }
   Point origin() const { return origin_; }
   std::uint32_t max_level() const { return max_level_; }
+  // Most cells split may make (0: no limit; Options::max_cells).
+  void set_max_cells(std::size_t n) { max_cells_ = n; }
 
   double cell_size(std::uint32_t level) const { return level_size_[level]; }
   double size(const CellKey& k) const { return level_size_[k.level]; }
@@ -158,6 +160,7 @@ class Quadtree {
   Point origin_;
   double root_size_ = 1;
   std::uint32_t max_level_ = 0;
+  std::size_t max_cells_ = 0;
   std::vector<double> level_size_;
   Cells cells_;
   util::HugePageVector<std::uint32_t> parent_;

@@ -47,6 +47,7 @@ using detail::squared_distance_to_segment;
 
 FeatureTree::FeatureTree(const detail::Boundary& boundary, const RefineOptions& options)
     : boundary_(boundary), options_(options), tree(boundary.lo, boundary.hi) {
+  tree.set_max_cells(options.max_cells);
   Features root;
   root.edges = static_cast<std::uint32_t>(boundary_.edges.size());
   root.verts = static_cast<std::uint32_t>(boundary_.vertices.size());

@@ -38,6 +38,8 @@ struct RefineOptions {
   // with a reflex end need chain_reflex_edge_cells.
   double chain_edge_cells = 3.0;
   double chain_reflex_edge_cells = 4.0;
+  // Options::max_cells (0: no limit).
+  std::size_t max_cells = 0;
 };
 
 enum class CentreStatus : std::int8_t { unknown, inside, outside, on_boundary };

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nicemesh/nicemesh.hpp>
 #include <numbers>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -149,6 +150,36 @@ TEST(Refinement, LeavesAlongASegment) {
     }
     EXPECT_EQ(tree.leaves_along(a, b, 3).size(), 3u);
   }
+}
+
+// Options::max_cells: a slot 1e-9 wide and 5 long at offset 1e6 would
+// need about 5e10 cells (with the default of 1e8 the CLI refuses it after
+// 19 s and 5.7 GB at the peak); with a limit of 100,000 the refinement stops with a
+// MeshingError naming the limit and the place, and a domain that needs
+// fewer cells meshes as with no limit.
+TEST(Refinement, CellLimitRefusesAThinSlotWithThePlace) {
+  constexpr double o = 1e6;
+  const Domain slot = Domain::from_rings({{{o, o},
+                                           {o + 10, o},
+                                           {o + 10, o + 10},
+                                           {o + 5 + 1e-9, o + 10},
+                                           {o + 5 + 1e-9, o + 5},
+                                           {o + 5, o + 5},
+                                           {o + 5, o + 10},
+                                           {o, o + 10}}});
+  Options limited;
+  limited.max_cells = 100000;
+  try {
+    (void)mesh(slot, limited);
+    ADD_FAILURE() << "the slot meshed within 100,000 cells";
+  } catch (const MeshingError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("more than 100000 cells (Options::max_cells)"), std::string::npos) << what;
+    EXPECT_GE(e.where().x, o + 4);  // at the slot
+    EXPECT_LE(e.where().x, o + 6);
+  }
+  const Domain square = Domain::from_rings({{{0, 0}, {10, 0}, {10, 10}, {0, 10}}});
+  EXPECT_EQ(mesh(square, limited).mesh.triangles.size(), mesh(square).mesh.triangles.size());
 }
 
 }  // namespace
