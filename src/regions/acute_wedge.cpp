@@ -123,14 +123,13 @@ double blended_strip_cot(const std::vector<double>& far, double y_far, const Leg
   const double left = -y_near * legs.left, right = y_near * legs.right;
   // The right end first: the end triangles, whose near points are fixed on
   // the legs, are most often the worst, and the left end comes first below.
-  double worst = 0, previous = 0;
-  if (n >= 2) {
-    const double before_end = blended_near_point(far, left, right, blend, clamp, n - 2);
-    worst = std::max(strip_triangle_cot(far[n - 1], far[n], right, h),
-                     strip_triangle_cot(before_end, right, far[n - 1], h));
-    if (worst >= cap) return worst;
-  }
-  for (std::size_t k = 0; k < n; ++k) {
+  // (n >= 2: the callers' far lines have two intervals or more.)
+  const double before_end = blended_near_point(far, left, right, blend, clamp, n - 2);
+  double worst = std::max(strip_triangle_cot(far[n - 1], far[n], right, h),
+                          strip_triangle_cot(before_end, right, far[n - 1], h));
+  if (worst >= cap) return worst;
+  double previous = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {  // the rest, left to right
     const double t = blended_near_point(far, left, right, blend, clamp, k);
     worst = std::max(worst, strip_triangle_cot(far[k], far[k + 1], t, h));
     if (k > 0) worst = std::max(worst, strip_triangle_cot(previous, t, far[k], h));
@@ -157,29 +156,41 @@ std::vector<double> strip_heights(const std::vector<double>& far, double y_far, 
   return heights;
 }
 
+// Calls visit(slot, h, blend, clamp) for every blended trial strip (the
+// heights of strip_heights times the blend slots, unclamped then clamped)
+// until it returns false.
+template <class Visit>
+void for_each_blended_trial(const std::vector<double>& far, double y_far, const Legs& legs, int height_count,
+                            int blend_count, Visit visit) {
+  const std::size_t n = far.size() - 1;
+  if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
+  const int slots = blend_count * (n <= 2 ? 1 : 2);
+  for (const double h : strip_heights(far, y_far, legs, height_count))
+    for (int slot = 0; slot < slots; ++slot) {
+      const int b = slot % blend_count;
+      const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
+      if (!visit(static_cast<std::size_t>(slot), h, blend, slot < blend_count ? 0.0 : kNearClamp)) return;
+    }
+}
+
 // The best feasible strip for each blend, unclamped and clamped (different
 // blends leave different near lines, which is what the next strip sees),
 // best first.
 std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y_far, const Legs& legs,
                                         int height_count, int blend_count) {
   const std::size_t n = far.size() - 1;
-  if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
-  const int families = n <= 2 ? 1 : 2;
-  std::vector<StripPlan> best(static_cast<std::size_t>(blend_count * families));
-  for (const double h : strip_heights(far, y_far, legs, height_count)) {
-    for (int slot_index = 0; slot_index < blend_count * families; ++slot_index) {
-      const int b = slot_index % blend_count;
-      const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
-      const double clamp = slot_index < blend_count ? 0.0 : kNearClamp;
-      StripPlan& slot = best[static_cast<std::size_t>(slot_index)];
-      const double cot = blended_strip_cot(far, y_far, legs, h, blend, clamp, slot.cot);
-      if (cot < slot.cot) {
-        slot.cot = cot;
-        slot.h = h;
-        place_near(far, y_far, legs, h, blend, clamp, slot.near);
-      }
-    }
-  }
+  std::vector<StripPlan> best(static_cast<std::size_t>((n <= 2 ? 1 : blend_count) * (n <= 2 ? 1 : 2)));
+  for_each_blended_trial(far, y_far, legs, height_count, blend_count,
+                         [&](std::size_t slot_index, double h, double blend, double clamp) {
+                           StripPlan& slot = best[slot_index];
+                           const double cot = blended_strip_cot(far, y_far, legs, h, blend, clamp, slot.cot);
+                           if (cot < slot.cot) {
+                             slot.cot = cot;
+                             slot.h = h;
+                             place_near(far, y_far, legs, h, blend, clamp, slot.near);
+                           }
+                           return true;
+                         });
   std::erase_if(best, [](const StripPlan& p) { return p.cot == kInfeasible; });
   std::sort(best.begin(), best.end(), [](const StripPlan& a, const StripPlan& b) { return a.cot < b.cot; });
   return best;
@@ -190,18 +201,12 @@ std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y
 // this and `enough`); kInfeasible if no strip is feasible.
 double best_strip_cot(const std::vector<double>& far, double y_far, const Legs& legs, int height_count,
                       int blend_count, double enough) {
-  const std::size_t n = far.size() - 1;
-  if (n <= 2) blend_count = 1;
-  const int families = n <= 2 ? 1 : 2;
   double best = kInfeasible;
-  for (const double h : strip_heights(far, y_far, legs, height_count))
-    for (int slot_index = 0; slot_index < blend_count * families; ++slot_index) {
-      const int b = slot_index % blend_count;
-      const double blend = blend_count == 1 ? 0.0 : static_cast<double>(b) / (blend_count - 1);
-      const double clamp = slot_index < blend_count ? 0.0 : kNearClamp;
-      best = std::min(best, blended_strip_cot(far, y_far, legs, h, blend, clamp, best));
-      if (best <= enough) return best;
-    }
+  for_each_blended_trial(far, y_far, legs, height_count, blend_count,
+                         [&](std::size_t, double h, double blend, double clamp) {
+                           best = std::min(best, blended_strip_cot(far, y_far, legs, h, blend, clamp, best));
+                           return best > enough;
+                         });
   return best;
 }
 

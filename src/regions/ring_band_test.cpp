@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <nicemesh/nicemesh.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -92,16 +93,16 @@ Domain cgshop_simple_polygon_60() {
 // The pipeline's stages as nicemesh::mesh runs them up to the acute wedges
 // (detail::EngineStages), with the given band options; throws what the
 // first failing stage throws. Returns the bands.
-// `nearly_straight_convex_clearance` >= 0 replaces the classifier's (to
-// rebuild a configuration that its default now avoids).
+// `nearly_straight_convex_clearance`, if given, replaces the classifier's
+// (to rebuild a configuration that its default now avoids).
 std::vector<BandResult> bands_and_wedges(const Domain& d, RingBandOptions options,
-                                         double nearly_straight_convex_clearance = -1) {
+                                         std::optional<double> nearly_straight_convex_clearance = {}) {
   const detail::ValidDomain vd = detail::validate(d);
   detail::EngineStages stages(vd, quadtree::RefineOptions{});
   stages.tree.refine();
   ClassifyOptions classify_options = stages.classify_options();
-  if (nearly_straight_convex_clearance >= 0)
-    classify_options.nearly_straight_convex_clearance = nearly_straight_convex_clearance;
+  if (nearly_straight_convex_clearance)
+    classify_options.nearly_straight_convex_clearance = *nearly_straight_convex_clearance;
   const Classification cls = classify(stages.tree, classify_options);
   std::vector<BandResult> bands = stages.ring_bands(cls, std::move(options));
   stages.acute_wedges(bands);
@@ -141,7 +142,7 @@ RingBandOptions without_partners() {
 
 // The smallest angle of the bands that bands_and_wedges builds.
 double smallest_band_angle(const Domain& d, const RingBandOptions& options,
-                           double nearly_straight_convex_clearance = -1) {
+                           std::optional<double> nearly_straight_convex_clearance = {}) {
   double smallest = 180;
   for (const BandResult& band : bands_and_wedges(d, options, nearly_straight_convex_clearance))
     for (const auto& t : band.triangles)
