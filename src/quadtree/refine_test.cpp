@@ -14,6 +14,7 @@
 
 #include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
+#include "support/mesh_verdict.hpp"
 
 namespace nicemesh::quadtree {
 namespace {
@@ -179,7 +180,10 @@ TEST(Refinement, CellLimitRefusesAThinSlotWithThePlace) {
     EXPECT_LE(e.where().x, o + 6);
   }
   const Domain square = Domain::from_rings({{{0, 0}, {10, 0}, {10, 10}, {0, 10}}});
-  EXPECT_EQ(mesh(square, limited).mesh.triangles.size(), mesh(square).mesh.triangles.size());
+  const Result within = mesh(square, limited);
+  EXPECT_EQ(within.mesh.triangles.size(), mesh(square).mesh.triangles.size());
+  EXPECT_EQ(testsupport::mesh_problems(square, within, {20.0, 90.0, false}),
+            "");  // a square: right isosceles triangles
 }
 
 }  // namespace
