@@ -2,11 +2,15 @@
 //
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
-//   -> band triangulations -> assembly -> quality report and guarantees.
+//   -> band triangulations -> assembly -> quality report and guarantees,
+// first with a short tooth crawl and, where that leaves a band or a wedge
+// with no triangulation, again with the long one (engine_stages.hpp).
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <nicemesh/nicemesh.hpp>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "domain/valid_domain.hpp"
@@ -15,6 +19,7 @@
 #include "mesh/assemble.hpp"
 #include "mesh/quality.hpp"
 #include "regions/classify.hpp"
+#include "regions/no_triangulation.hpp"
 
 namespace nicemesh {
 namespace {
@@ -64,18 +69,14 @@ void check_size(const Mesh& m, const Options& o) {
   }
 }
 
-}  // namespace
-
-Result mesh(const Domain& domain, const Options& options) {
-  if (!(options.max_area >= 0) || !(options.max_size >= 0) || std::isinf(options.max_area) ||
-      std::isinf(options.max_size))
-    throw InputError("max_area and max_size must be finite and >= 0");
-  Result result;
-  StageClock clock(result.report, options.timings);
-  const detail::ValidDomain vd = detail::validate(domain);
-  result.report.warnings = vd.warnings;
-  clock.lap("validate");
-
+// One run of the engine on the validated domain with the tooth crawl's
+// limit `tooth_generations`: the stages of design notes section 2, timed
+// into `result`. With `bands_above_first_bar` the general bands keep only
+// triangulations whose every angle is above RingBandOptions::first_bar_deg
+// (25 degrees) and refuse the ring otherwise, without the program's slower
+// tiers (RingBandOptions::first_bar_only).
+void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_generations,
+               bool bands_above_first_bar, Result& result, StageClock& clock) {
   // The engine meshes the reduced domain, without the cut triangles; the
   // wedges join it at the end, on the points its bands put on each cut.
   quadtree::RefineOptions ro;
@@ -85,10 +86,13 @@ Result mesh(const Domain& domain, const Options& options) {
   stages.tree.refine();
   clock.lap("quadtree");
 
-  const regions::Classification cls = regions::classify(stages.tree, stages.classify_options());
+  const regions::Classification cls =
+      regions::classify(stages.tree, stages.classify_options(tooth_generations));
   clock.lap("regions");
 
-  std::vector<regions::BandResult> bands = stages.ring_bands(cls);
+  regions::RingBandOptions band_options;
+  band_options.first_bar_only = bands_above_first_bar;
+  std::vector<regions::BandResult> bands = stages.ring_bands(cls, band_options);
   regions::BandResult wedges = stages.acute_wedges(bands);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
@@ -108,8 +112,51 @@ Result mesh(const Domain& domain, const Options& options) {
       corners.push_back({stages.input_boundary.vertices[v], stages.input_boundary.interior_angle_deg(v)});
     detail::check_min_angles(result.mesh, corners, kMinAngleGuarantee);
   }
+  result.report.crawl_generations = tooth_generations;
   clock.lap("quality");
-  return result;
+}
+
+}  // namespace
+
+namespace detail {
+
+Result mesh_with_crawls(const Domain& domain, const Options& options,
+                        std::span<const int> tooth_generations) {
+  if (!(options.max_area >= 0) || !(options.max_size >= 0) || std::isinf(options.max_area) ||
+      std::isinf(options.max_size))
+    throw InputError("max_area and max_size must be finite and >= 0");
+  if (tooth_generations.empty()) throw std::invalid_argument("mesh_with_crawls: no tooth crawl to try");
+  Result result;
+  StageClock clock(result.report, options.timings);
+  const detail::ValidDomain vd = detail::validate(domain);
+  result.report.warnings = vd.warnings;
+  clock.lap("validate");
+  // A refusal for want of a construction (NoTriangulation) moves on to the
+  // next, longer crawl; the last one's refusal is the engine's. Every run
+  // but the last keeps only bands above the first bar (mesh_once): where
+  // the bands past a short crawl's ends fit only with smaller angles, or
+  // only through the band program's slow tiers, the next crawl runs
+  // instead. Any other error (a failed verification, the cell limit) ends
+  // the run at once. The stages' times add up over the runs (the JSON
+  // report sums a stage's pieces).
+  for (std::size_t k = 0;; ++k) {
+    try {
+      mesh_once(vd, options, tooth_generations[k], k + 1 < tooth_generations.size(), result, clock);
+      return result;
+    } catch (const detail::NoTriangulation&) {
+      if (k + 1 == tooth_generations.size()) throw;
+      clock.lap("refused run");  // the refused run's time after its last finished stage
+    }
+  }
+}
+
+}  // namespace detail
+
+Result mesh(const Domain& domain, const Options& options) {
+  static constexpr int kGraded[] = {detail::kShortCrawlGenerations, detail::kLongCrawlGenerations};
+  static constexpr int kLongOnly[] = {detail::kLongCrawlGenerations};
+  return options.grade_boundary ? detail::mesh_with_crawls(domain, options, kGraded)
+                                : detail::mesh_with_crawls(domain, options, kLongOnly);
 }
 
 }  // namespace nicemesh

@@ -12,8 +12,9 @@ EngineStages::EngineStages(const ValidDomain& vd, const quadtree::RefineOptions&
       boundary(reduced.domain),
       tree(boundary, refine) {}
 
-regions::ClassifyOptions EngineStages::classify_options() const {
+regions::ClassifyOptions EngineStages::classify_options(int tooth_generations) const {
   regions::ClassifyOptions options;
+  options.tooth_generations = tooth_generations;
   options.cut_segments = reduced.cut_segment;
   for (std::size_t k = 0; k < cuts.size(); ++k)
     if (cuts[k].theta_deg >= regions::kWidestWedgeFromDeg)

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstdint>
+#include <nicemesh/nicemesh.hpp>
+#include <span>
 #include <vector>
 
 #include "domain/boundary.hpp"
@@ -24,6 +26,25 @@ namespace nicemesh::detail {
 // domains it supports today. Measured by the configuration census.
 constexpr double kMinAngleGuarantee = 20.0;
 
+// The short tooth crawl (regions::ClassifyOptions::tooth_generations) that
+// nicemesh::mesh tries first; where it ends in a refusal for want of a
+// construction (regions/no_triangulation.hpp), the long crawl of
+// kLongCrawlGenerations follows, the engine of every measurement before
+// session 33. The crawl carries the smallest cell size along the ring, one
+// cell a generation; the long one runs along whole edges (on
+// polygon_test_02.dat 20,323 triangles against 3,492), but past the end of
+// a short one the band sometimes has no triangulation (the construction
+// for a crawl's end is missing, docs/ENGINE-LOG.md session 28). In the
+// short run the general bands keep only the band program's first tier
+// (RingBandOptions::first_bar_only: every angle above 25 degrees). Measured
+// on the 37 CGAL-table files with slanted edges (triangles in all, the
+// files that needed the long crawl counted at its count), with every tier
+// in the short run: 1,000 generations 1,326,896; 32 1,063,113 (1 file
+// refused), 16 1,030,211 (1), 8 994,975 (3); 16 with the first tier only,
+// as kept, 1,213,279 (4 files meshed with the long crawl).
+constexpr int kShortCrawlGenerations = 16;
+constexpr int kLongCrawlGenerations = 1000;
+
 // Not copyable or movable: the feature tree refers to `boundary`.
 class EngineStages {
  public:
@@ -36,8 +57,8 @@ class EngineStages {
 
   // The classifier's options for the cuts: their segments keep leaves of a
   // bounded size ratio along them, of one size along the cuts of
-  // regions::kWidestWedgeFromDeg or more.
-  regions::ClassifyOptions classify_options() const;
+  // regions::kWidestWedgeFromDeg or more; the tooth crawl's limit.
+  regions::ClassifyOptions classify_options(int tooth_generations = kLongCrawlGenerations) const;
 
   // One band per ring of the classification: the general ring band (with
   // `options`, the cuts' segments added) on rings with a slanted edge, the
@@ -56,5 +77,13 @@ class EngineStages {
   const Boundary boundary;  // of the reduced domain
   quadtree::FeatureTree tree;
 };
+
+// nicemesh::mesh with the given tooth crawls tried in turn (each at most
+// 65,534 generations): the first run that meshes is the result; a refusal
+// for want of a construction (NoTriangulation) moves on to the next crawl,
+// the last one's is thrown, and any other error ends the run at once.
+// nicemesh::mesh is {kShortCrawlGenerations, kLongCrawlGenerations}; the
+// tests mesh with one crawl alone to compare.
+Result mesh_with_crawls(const Domain& domain, const Options& options, std::span<const int> tooth_generations);
 
 }  // namespace nicemesh::detail

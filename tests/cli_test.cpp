@@ -332,6 +332,29 @@ TEST_F(CliTest, BoundaryOnlyMeshesTheRegionBoundaryAndSaysWhatItLeftOut) {
   EXPECT_EQ(run({"check", input.string(), "out/inst"}).exit_status, 1);
 }
 
+// --fine-boundary runs the long tooth crawl alone (Options::grade_boundary
+// off): on poly2tri's polygon_test_02.dat (tests/data/PROVENANCE.md) more
+// triangles than the default's short crawl; the JSON report says which
+// crawl made the mesh, and both meshes pass `check`.
+TEST_F(CliTest, FineBoundaryRunsTheLongCrawlAndTheReportSaysSo) {
+  const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/meshes/polygon_test_02.dat";
+  make_dir("out");
+  ASSERT_EQ(run({"mesh", input.string(), "-o", "out/graded", "-f", "json", "-q"}).exit_status, 0);
+  const RunResult fine =
+      run({"mesh", input.string(), "-o", "out/fine", "--fine-boundary", "-f", "json", "-q"});
+  ASSERT_EQ(fine.exit_status, 0) << fine.err;
+  const auto graded_report = nlohmann::json::parse(read_text(dir_ / "out/graded.json"));
+  const auto fine_report = nlohmann::json::parse(read_text(dir_ / "out/fine.json"));
+  EXPECT_EQ(graded_report["crawl_generations"], 16);
+  EXPECT_EQ(fine_report["crawl_generations"], 1000);
+  EXPECT_LT(graded_report["triangles"].get<std::size_t>(), fine_report["triangles"].get<std::size_t>());
+  for (const char* base : {"out/graded", "out/fine"}) {
+    const RunResult checked = run({"check", input.string(), base});
+    EXPECT_EQ(checked.exit_status, 0) << base << ": " << checked.out << checked.err;
+  }
+  EXPECT_EQ(run({"mesh", input.string(), "--fine-boundary=yes"}).exit_status, 2);
+}
+
 TEST_F(CliTest, DefaultBaseIsInputStemInCurrentDirectory) {
   const fs::path input = write_input("L.poly", kLShapePoly);
   const fs::path work = make_dir("work");

@@ -69,6 +69,15 @@ struct Options {
   // about 56 bytes a cell (400 million cells: 22.4 GB at the peak), so the
   // default stops at about 5.6 GB, room for tens of millions of triangles.
   std::size_t max_cells = 100'000'000;
+  // Grading along the boundary (README, "General engine"). The smallest
+  // cell size near a small feature follows the boundary cell by cell (the
+  // classifier's tooth crawl). true: it follows it for 16 cells where the
+  // boundary bands past that end come from the band program's first tier
+  // with every angle above 25 degrees, and for 1,000 cells on the domains
+  // where they do not (then meshed twice); smaller meshes, e.g. 5.8 times
+  // fewer triangles on poly2tri's polygon_test_02.dat. false: for 1,000
+  // cells everywhere, the engine before session 33.
+  bool grade_boundary = true;
 };
 
 // Mesh edges that lie on input segments, with the segment's marker.
@@ -107,6 +116,11 @@ struct QualityReport {
   std::array<std::size_t, 36> angle_histogram{};
   std::vector<StageTime> stage_seconds;
   std::vector<std::string> warnings;  // e.g. dropped duplicate vertices
+  // How far the smallest cell size followed the boundary (the tooth
+  // crawl, in cells; Options::grade_boundary): 16, or 1,000 where 16 left
+  // a boundary band below 25 degrees, an acute wedge or an angle below 20
+  // degrees, or with grade_boundary off.
+  int crawl_generations = 0;
 };
 
 struct Result {

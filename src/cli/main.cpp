@@ -1,6 +1,7 @@
 // The `nicemesh` command-line tool.
 //
-//   nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H] [--boundary-only] [--quiet]
+//   nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H] [--boundary-only]
+//                   [--fine-boundary] [--quiet]
 //   nicemesh check DOMAIN BASE [--boundary-only]
 //
 // Exit status: 0 meshed (or check passed), 1 could not mesh (MeshingError,
@@ -51,7 +52,7 @@ constexpr int kExitBadInput = 2;
 
 constexpr const char* kUsage = R"(usage:
   nicemesh [mesh] INPUT [-o BASE] [--format LIST] [--max-area A] [--max-size H]
-                  [--boundary-only] [--quiet]
+                  [--boundary-only] [--fine-boundary] [--quiet]
   nicemesh check DOMAIN BASE [--boundary-only]
   nicemesh --help | --version
 
@@ -80,6 +81,10 @@ mesh options:
                       STEINER points) and CG:SHOP additional_constraints, with
                       a warning for each kind; they are not in the mesh.
                       Without it such input is refused as not supported yet
+      --fine-boundary keep the smallest cell size near a small feature along
+                      the boundary for up to 1,000 cells, not 16 (more
+                      triangles, smallest angles sometimes larger; the
+                      report's crawl_generations says which one was used)
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if
@@ -213,6 +218,8 @@ MeshArgs parse_mesh_args(const std::vector<std::string>& args) {
       parsed.quiet = true;
     } else if ((name == "-b" || name == "--boundary-only") && !inline_value) {
       parsed.read.boundary_only = true;
+    } else if (name == "--fine-boundary" && !inline_value) {
+      parsed.options.grade_boundary = false;
     } else {
       throw UsageError("unknown option '" + args[i] + "'");
     }

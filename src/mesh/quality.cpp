@@ -12,6 +12,7 @@
 #include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
+#include "regions/no_triangulation.hpp"
 
 namespace nicemesh::detail {
 
@@ -114,11 +115,11 @@ void check_min_angles(const Mesh& mesh, const std::vector<InputCorner>& input_co
       }
     }
   if (below > 0)
-    throw MeshingError("could not keep every angle >= " + geometry::format_number(c) +
-                           " degrees: an angle of " + geometry::format_number(worst_angle) + " at " +
-                           geometry::format_point(worst_at) + " (the worst of " + std::to_string(below) +
-                           (below == 1 ? " corner" : " corners") + " below the bound)",
-                       worst_at);
+    throw NoTriangulation("could not keep every angle >= " + geometry::format_number(c) +
+                              " degrees: an angle of " + geometry::format_number(worst_angle) + " at " +
+                              geometry::format_point(worst_at) + " (the worst of " + std::to_string(below) +
+                              (below == 1 ? " corner" : " corners") + " below the bound)",
+                          worst_at);
 }
 
 }  // namespace nicemesh::detail

@@ -16,6 +16,7 @@
 #include "geometry/segment_point.hpp"
 #include "geometry/triangle_quality.hpp"
 #include "regions/acute_wedge.hpp"
+#include "regions/no_triangulation.hpp"
 
 namespace nicemesh::regions {
 
@@ -348,11 +349,11 @@ BandResult mesh_acute_cuts(const ReducedDomain& reduced, const detail::Boundary&
                          cut.v);
     const AcuteWedge wedge = wedge_with_foot_splits(cut.v, ab, bands[band_of_cut[k]], min_angle_deg);
     if (wedge.min_angle_off_apex < 0)
-      throw MeshingError("could not mesh the cut v A B of the acute vertex at " +
-                             geometry::format_point(cut.v) + " (interior angle " +
-                             std::to_string(cut.theta_deg) + " degrees, " + std::to_string(ab.size() - 1) +
-                             " intervals on A B)",
-                         cut.v);
+      throw detail::NoTriangulation("could not mesh the cut v A B of the acute vertex at " +
+                                        geometry::format_point(cut.v) + " (interior angle " +
+                                        std::to_string(cut.theta_deg) + " degrees, " +
+                                        std::to_string(ab.size() - 1) + " intervals on A B)",
+                                    cut.v);
     // The wedge's edges that no other wedge triangle shares and that are
     // not on AB lie on the legs: the ring pieces of the input edges there.
     // Oriented as in their (counter-clockwise) triangle, the domain on the

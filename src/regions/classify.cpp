@@ -7,6 +7,7 @@
 #include <numeric>
 #include <set>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
@@ -18,54 +19,58 @@
 namespace nicemesh::regions {
 namespace {
 
-// Teeth split because of a finer interior neighbour that is itself the
-// child of a split tooth of this generation or later do not count (see
-// Classifier::run). Measured on the census (GeneralCensus, 420 cases), 200
-// moderate property domains and square_with_crack.txt's triangles: 1
-// generation 360 / 22 / 1,066; 3 generations 390 / 26 / 1,123; with 6, 390
-// / 28 / 1,241 and with 20, 391 / 29 / 1,804 (the crawl along the crack's
-// slit; these two before later splits inherited the generation). Measured
-// again with the acute cut, 3 -> 6 -> 12 generations: 200 moderate domains
-// (seed 1000) 160 / 164 / 164, 140 of every family (seed 7000) 35 / 38 /
-// 40, the census 413 of 429 throughout; square_with_crack.txt has 1,123
-// triangles with 3 and 1,495 with 12; cdt/gh_issue.txt meshes with 12.
-// Since band leaves that the ring crosses count as teeth too (Classifier::
-// run), the small size follows the ring further and the limit matters
-// more: as 200 moderate (seed 1000) / 140 of every family (seed 7000) /
-// census of 611 / shared-data files that mesh, 12 generations 191 / 90 /
-// 598 / 31, 24 198 / 101 / 605 / 36, 36 198 / 110 / 606 / 38, 60 198 /
-// 116 / 606 / 40, 120 198 / 121 / 607 / 41 with 400 rounds and 198 / 121
-// / 608 / 41 with 2,000 rounds (250 generations: 198 / 122 / 608 / 41). The
-// price is the crawl: square_with_crack.txt has 1,790 triangles with the
-// old rule, 10,208 with 60, 15,891 with 120 and 27,192 with 250; the
-// median shared-data file with slanted edges 40 % more with 60 or 120.
-// Where the limit stops a crawl, the band is left with a pocket beside the
-// last finer column (a band leaf of twice its size whose corner nearly
-// touches the ring), and that is where most no-band refusals are (slit
-// 7008 and comb 5007 of the long runs: with more generations the failure
-// moves along the edge to the new end of the crawl, or the crawl reaches
-// the edge's end and the domain meshes). 120 -> 250 generations (the
-// tooth_generation_ byte allows 254): 140 of every family (seed 7000) 135
-// -> 137, the census 611 with the same row minima, the 52 shared files
-// still mesh, 3 % more triangles on them (geometric mean; square_with_
-// crack.txt 34,858 -> 62,696, polygon_test_02.dat 8,280 -> 20,323,
+// The tooth crawl's limit (ClassifyOptions::tooth_generations): teeth split
+// because of a finer interior neighbour that is itself the child of a split
+// tooth of this generation or later do not count (see Classifier::run). How
+// the long crawl's 1,000 was chosen: measured on the census (GeneralCensus,
+// 420 cases), 200 moderate property domains and square_with_crack.txt's
+// triangles: 1 generation 360 / 22 / 1,066; 3 generations 390 / 26 / 1,123;
+// with 6, 390 / 28 / 1,241 and with 20, 391 / 29 / 1,804 (the crawl along
+// the crack's slit; these two before later splits inherited the
+// generation). Measured again with the acute cut, 3 -> 6 -> 12 generations:
+// 200 moderate domains (seed 1000) 160 / 164 / 164, 140 of every family
+// (seed 7000) 35 / 38 / 40, the census 413 of 429 throughout;
+// square_with_crack.txt has 1,123 triangles with 3 and 1,495 with 12;
+// cdt/gh_issue.txt meshes with 12. Since band leaves that the ring crosses
+// count as teeth too (Classifier::run), the small size follows the ring
+// further and the limit matters more: as 200 moderate (seed 1000) / 140 of
+// every family (seed 7000) / census of 611 / shared-data files that mesh,
+// 12 generations 191 / 90 / 598 / 31, 24 198 / 101 / 605 / 36, 36 198 / 110
+// / 606 / 38, 60 198 / 116 / 606 / 40, 120 198 / 121 / 607 / 41 with 400
+// rounds and 198 / 121 / 608 / 41 with 2,000 rounds (250 generations: 198 /
+// 122 / 608 / 41). The price is the crawl: square_with_crack.txt has 1,790
+// triangles with the old rule, 10,208 with 60, 15,891 with 120 and 27,192
+// with 250; the median shared-data file with slanted edges 40 % more with
+// 60 or 120. Where the limit stops a crawl, the band is left with a pocket
+// beside the last finer column (a band leaf of twice its size whose corner
+// nearly touches the ring), and that is where most no-band refusals are
+// (slit 7008 and comb 5007 of the long runs: with more generations the
+// failure moves along the edge to the new end of the crawl, or the crawl
+// reaches the edge's end and the domain meshes). 120 -> 250 generations
+// (the tooth_generation_ byte allows 254): 140 of every family (seed 7000)
+// 135 -> 137, the census 611 with the same row minima, the 52 shared files
+// still mesh, 3 % more triangles on them (geometric mean;
+// square_with_crack.txt 34,858 -> 62,696, polygon_test_02.dat 8,280 -> 20,323,
 // issue35.json 294,130 -> 310,729, the others within 2 %). 250 -> 1,000
 // generations (a 16-bit tooth_generation_; affordable since the rounds
-// reuse the per-cell facts): of the 22 domains of the 1,000-run (seed
-// 5000) refused with 250, 17 mesh (the other 5: moderate 5034 and slit
-// 5109 fail at once, away from a crawl; spike 5007 and star_holes 5004
-// keep angles of 17.5 and 19.7 degrees; comb 5075 meshes with 4,000), 140
-// of every family (seed 7000) 137 -> 139, the census 611 with the same
-// row minima, the 52 shared files still mesh, two of them with more
-// triangles: square_with_crack.txt 62,696 -> 184,084 (its regions stage
-// 1.1 -> 4.2 s) and issue35.json 310,729 -> 339,805 (geometric mean over
-// the 52: +2.3 %). The whole 1,000-run: 978 -> 992 meshed (combs 5071
-// and 5088 and slit 5021 are lost: the crawl's end moves, and a pocket
-// with it). Of those 25 refused with 250 or 1,000, 14 mesh with 500, 17
-// with 1,000, 20 with 2,000 (slit 5136 lost); 4,000 generations make
-// 445,873 triangles of square_with_crack.txt in 44 s. The fix that the
-// chaos asks for is a band construction for the pocket itself.
-constexpr int kToothGenerations = 1000;
+// reuse the per-cell facts): of the 22 domains of the 1,000-run (seed 5000)
+// refused with 250, 17 mesh (the other 5: moderate 5034 and slit 5109 fail
+// at once, away from a crawl; spike 5007 and star_holes 5004 keep angles of
+// 17.5 and 19.7 degrees; comb 5075 meshes with 4,000), 140 of every family
+// (seed 7000) 137 -> 139, the census 611 with the same row minima, the 52
+// shared files still mesh, two of them with more triangles:
+// square_with_crack.txt 62,696 -> 184,084 (its regions stage 1.1 -> 4.2 s)
+// and issue35.json 310,729 -> 339,805 (geometric mean over the 52: +2.3 %).
+// The whole 1,000-run: 978 -> 992 meshed (combs 5071 and 5088 and slit 5021
+// are lost: the crawl's end moves, and a pocket with it). Of those 25
+// refused with 250 or 1,000, 14 mesh with 500, 17 with 1,000, 20 with 2,000
+// (slit 5136 lost); 4,000 generations make 445,873 triangles of
+// square_with_crack.txt in 44 s. The fix that the chaos asks for is a band
+// construction for the pocket itself. Since session 33 nicemesh::mesh
+// meshes with a short crawl first (detail::kShortCrawlGenerations) and with
+// the long one only where the short one leaves a band or a wedge with no
+// triangulation.
+
 // Islands of interior cells (Classifier::island_mouth): the staircase
 // edges an island needs before the band leaves at its mouth are split
 // rather than the island demoted, and how near (in the leaf's sides) a
@@ -73,8 +78,6 @@ constexpr int kToothGenerations = 1000;
 // the mouth.
 constexpr std::size_t kLongIsland = 16;
 constexpr double kMouthReach = 2.0;
-static_assert(kToothGenerations < 65535,
-              "tooth_generation_ stores 1 + a generation below the limit in 16 bits");
 
 using quadtree::CellKey;
 using quadtree::CentreStatus;
@@ -264,7 +267,7 @@ class Classifier {
   util::HugePageVector<std::int8_t> in_domain_, tooth_candidate_, away_side_;
   // Per cell, -1 until computed (again after forget_neighbourhoods): is the
   // band leaf coarser than an interior leaf behind it; the generation of
-  // the finer interior neighbour that makes it a tooth (kToothGenerations:
+  // the finer interior neighbour that makes it a tooth (ClassifyOptions::tooth_generations:
   // none).
   util::HugePageVector<std::int8_t> coarse_behind_;
   util::HugePageVector<std::int32_t> tooth_trigger_;
@@ -629,7 +632,7 @@ bool Classifier::match(const std::vector<StairEdge>& edges,
 }
 
 // Where the generation limit stops a crawl of tooth splits (see
-// kToothGenerations and run), a child of the last split tooth can hang
+// ClassifyOptions::tooth_generations and run), a child of the last split tooth can hang
 // into the band beside the coarse tooth that was not split: an interior
 // cell, finer than that tooth, with band on three sides, one fine cell
 // below the fine staircase. Its side towards the coarse band faces along
@@ -659,7 +662,7 @@ void Classifier::demote_crawl_ends() {
   // generation (tooth_trigger takes the smallest generation among them).
   for (std::uint32_t c : leaves_) {
     if (interior_[c] || !in_domain(c)) continue;
-    if (!tooth_candidate(c) || tooth_trigger(c) < kToothGenerations) continue;
+    if (!tooth_candidate(c) || tooth_trigger(c) < opt_.tooth_generations) continue;
     const std::uint32_t level = qt_.cells()[c].key.level;
     for (int s = 0; s < 4; ++s) {
       qt_.side_neighbours(c, s, nb_);
@@ -749,7 +752,7 @@ void Classifier::demote_pocket_flanks() {
 // Finer cells need proportionally less clearance, so the children nearest
 // the finger's middle are interior and the tooth rule takes the finer size
 // on up the finger. The children count as a tooth generation after the
-// tip's (kToothGenerations limits both). It changes no mesh of
+// tip's (ClassifyOptions::tooth_generations limits both). It changes no mesh of
 // ../shared/data (243 files, with and without --boundary-only) and no
 // census case.
 std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
@@ -760,7 +763,7 @@ std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
     const double g = qt_.size(key);
     const Point lo = qt_.lower_left(key);
     const Point centre{lo.x + g / 2, lo.y + g / 2};
-    int trigger = kToothGenerations;
+    int trigger = opt_.tooth_generations;
     for (int s = 0; s < 4; ++s) {
       qt_.side_neighbours(c, s, nb_);
       for (std::uint32_t n : nb_) {
@@ -777,7 +780,7 @@ std::vector<std::pair<std::uint32_t, int>> Classifier::deep_column_tips() {
           trigger = std::min(trigger, tooth_generation(n));
       }
     }
-    if (trigger < kToothGenerations) out.push_back({c, trigger});
+    if (trigger < opt_.tooth_generations) out.push_back({c, trigger});
   }
   return out;
 }
@@ -982,7 +985,7 @@ bool Classifier::coarse_behind(std::uint32_t c) {
 int Classifier::tooth_trigger(std::uint32_t c) {
   if (tooth_trigger_[c] < 0) {
     const std::uint32_t level = qt_.cells()[c].key.level;
-    int trigger = kToothGenerations;  // smallest generation of a finer interior neighbour
+    int trigger = opt_.tooth_generations;  // smallest generation of a finer interior neighbour
     // Beside c, and beyond a corner: a finer interior leaf that touches
     // only a corner counts too, since the staircase then turns at that
     // corner, a convex corner of the interior close to the ring, beside the
@@ -1029,7 +1032,7 @@ void Classifier::update_split_sets(bool all) {
     if (!qt_.is_leaf(c)) return;
     if (!interior_[c] && in_domain(c)) {
       if (coarse_behind(c)) coarse_leaves_.insert(c);
-      if (tooth_candidate(c) && tooth_trigger(c) < kToothGenerations) tooth_leaves_.insert(c);
+      if (tooth_candidate(c) && tooth_trigger(c) < opt_.tooth_generations) tooth_leaves_.insert(c);
     }
     if (interior_[c] && !ft_.vertices_near(c).empty() && coarse_beside_vertex(c))
       vertex_coarse_leaves_.insert(c);
@@ -1068,7 +1071,7 @@ Classification Classifier::run() {
     // (CONSTRUCTIONS.md section 1): the staircase climbs a wall of small
     // cells around it, and the band behind it is two or three small cells
     // deep with no ring point in front of the wall. Split it. A few
-    // generations only (kToothGenerations): a finer neighbour that is a
+    // generations only (ClassifyOptions::tooth_generations): a finer neighbour that is a
     // split tooth's child of a later generation does not count, or the small
     // size crawls along the whole edge, one cell per round
     // (square_with_crack.txt's thin slit gives every band cell along it an
@@ -1161,6 +1164,9 @@ Classification Classifier::run() {
 }  // namespace
 
 Classification classify(FeatureTree& tree, const ClassifyOptions& options) {
+  // tooth_generation_ stores 1 + a generation below the limit in 16 bits.
+  if (options.tooth_generations < 1 || options.tooth_generations >= 65535)
+    throw std::invalid_argument("ClassifyOptions::tooth_generations must be from 1 to 65,534");
   Classifier c(tree, options);
   return c.run();
 }

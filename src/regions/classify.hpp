@@ -138,6 +138,14 @@ struct ClassifyOptions {
   // 6,850, 7,678 and 7,315 rounds (2.8, 3.5 and 5.8 s; 357,000 to 505,000
   // triangles).
   int max_rounds = 20000;
+  // The tooth crawl's limit (classify.cpp, above Classifier::run): teeth
+  // split because of a finer interior neighbour that is the child of a
+  // split tooth of this generation or later do not count, so the small size
+  // follows the ring for at most this many cells beyond where it starts.
+  // 1,000 is the long crawl that every domain the engine meshes was first
+  // measured with; nicemesh::mesh tries detail::kShortCrawlGenerations
+  // first (engine_stages.hpp). Below 65,535 (16 bits per cell).
+  int tooth_generations = 1000;
   // Deep column tips (classify.cpp, Classifier::deep_column_tips): split the
   // band leaf beyond the end of an interior column one leaf wide where the
   // band ahead is a dead end of a channel. Off only to measure it.

@@ -1,16 +1,17 @@
 #include "regions/rect_band.hpp"
 
-#include "geometry/format.hpp"
-#include "geometry/point_key.hpp"
-#include "geometry/predicates.hpp"
-#include "geometry/triangle_quality.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <unordered_map>
+
+#include "geometry/format.hpp"
+#include "geometry/point_key.hpp"
+#include "geometry/predicates.hpp"
+#include "geometry/triangle_quality.hpp"
+#include "regions/no_triangulation.hpp"
 
 namespace nicemesh::regions {
 namespace {
@@ -247,9 +248,13 @@ class RectilinearBand {
     std::vector<std::uint8_t> side_mid;
   };
 
+  // A construction that does not fit is the engine's refusal
+  // (NoTriangulation); an "internal:" failure is a bug.
   [[noreturn]] void fail(const std::string& what, const Point& where) const {
-    throw MeshingError("boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + format_point(where),
-                       where);
+    const std::string message =
+        "boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + format_point(where);
+    if (what.starts_with("internal:")) throw MeshingError(message, where);
+    throw detail::NoTriangulation(message, where);
   }
   const Point& P(std::size_t k) const { return stairs_.vertices[mandatory_[k % mandatory_.size()]].p; }
   Point dir(std::size_t k) const { return unit_axis(P(k), P(k + 1)); }

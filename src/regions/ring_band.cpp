@@ -19,6 +19,7 @@
 #include "geometry/predicates.hpp"
 #include "geometry/segment_point.hpp"
 #include "geometry/triangle_quality.hpp"
+#include "regions/no_triangulation.hpp"
 #include "util/huge_pages.hpp"
 
 namespace nicemesh::regions {
@@ -361,7 +362,7 @@ class RingBand {
   // be certified, with its score in `best`; otherwise none, and `failure`
   // (if given) gets why, with the place.
   enum class Tier { lean, full, dense };
-  std::optional<BandResult> run_tier(Tier tier, float& best, std::optional<MeshingError>* failure);
+  std::optional<BandResult> run_tier(Tier tier, float& best, std::optional<detail::NoTriangulation>* failure);
   // A pocket at staircase vertex i (see the definition).
   void add_pocket(std::size_t i, const std::vector<double>& P, std::vector<std::uint8_t>& has_node);
   // Numbers the nodes that exist (has_node) densely, in slot order.
@@ -2201,7 +2202,8 @@ RingBand::Search RingBand::search(bool lean_tier) {
         out.back_of_best = false;
       }
     }
-    if (out.best_x >= 0 || bar == kUnreached || (lean_tier && bar == first_bar)) break;
+    if (out.best_x >= 0 || bar == kUnreached || ((lean_tier || opt_.first_bar_only) && bar == first_bar))
+      break;
   }
   out.best = out.best_x < 0 ? kUnreached : best;
   return out;
@@ -2256,16 +2258,26 @@ BandResult RingBand::run() {
     rounding_ = 4 * ulp > sin_tolerance * g_min ? 4 * ulp : 0;
   }
   float best = kUnreached;
-  if (opt_.first_bar_deg > 0 && has_lean_fans())
+  if (opt_.first_bar_deg > 0 && has_lean_fans()) {
     if (std::optional<BandResult> lean = run_tier(Tier::lean, best, nullptr)) return std::move(*lean);
+    // RingBandOptions::first_bar_only: the first tier's band or none.
+    if (opt_.first_bar_only) {
+      const Point& v = b_.vertices[b_.edges[ring_edges_[0]].a];
+      throw detail::NoTriangulation(
+          "no boundary band of ring " + std::to_string(ring_) +
+              " with every angle above the first bar in the lean tier (ring vertex " + format_point(v) + ")",
+          v);
+    }
+  }
   // The full program, and where its best band is below the dense bar (or
   // it has none) the last tier, if it has fans to add rays to or square
   // steps to move off centre (the lower chain built again with them); the
   // better band is kept.
-  std::optional<MeshingError> failure;
+  std::optional<detail::NoTriangulation> failure;
   float full_best = kUnreached;
   std::optional<BandResult> full = run_tier(Tier::full, full_best, &failure);
-  if (full && full_best > bar_of(opt_.dense_fans_below_deg)) return std::move(*full);
+  if (full && (full_best > bar_of(opt_.dense_fans_below_deg) || opt_.first_bar_only)) return std::move(*full);
+  if (opt_.first_bar_only) throw *failure;
   const bool dense_rays = opt_.dense_fan_step_deg > 0 && has_fans();
   const bool off_centres = opt_.off_centre_square_steps && !square_steps_.empty();
   if (opt_.dense_fans_below_deg > 0 && (dense_rays || off_centres)) {
@@ -2280,7 +2292,8 @@ BandResult RingBand::run() {
   throw *failure;
 }
 
-std::optional<BandResult> RingBand::run_tier(Tier tier, float& best, std::optional<MeshingError>* failure) {
+std::optional<BandResult> RingBand::run_tier(Tier tier, float& best,
+                                             std::optional<detail::NoTriangulation>* failure) {
   lean_ = tier == Tier::lean;
   dense_ = tier == Tier::dense;
   build_upper();
@@ -2292,11 +2305,12 @@ std::optional<BandResult> RingBand::run_tier(Tier tier, float& best, std::option
     Point uncertified;
     std::optional<BandResult> r = band_of(s, uncertified);
     if (!r && failure != nullptr)
-      *failure = MeshingError("could not round the points of the boundary band of ring " +
-                                  std::to_string(ring_) + " near " + format_point(uncertified) +
-                                  " so that every angle is at most 90 + 1e-7 degrees (the coordinates are "
-                                  "large against the cells there)",
-                              uncertified);
+      *failure = detail::NoTriangulation(
+          "could not round the points of the boundary band of ring " + std::to_string(ring_) + " near " +
+              format_point(uncertified) +
+              " so that every angle is at most 90 + 1e-7 degrees (the coordinates are "
+              "large against the cells there)",
+          uncertified);
     return r;
   }
   if (failure == nullptr) return std::nullopt;
@@ -2307,10 +2321,10 @@ std::optional<BandResult> RingBand::run_tier(Tier tier, float& best, std::option
   std::size_t next = far + 1;  // the staircase vertex after it
   while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
   const Point p = lower_[std::min(next, lower_.size() - 1)].p;
-  *failure = MeshingError("no non-obtuse triangulation of the boundary band of ring " +
-                              std::to_string(ring_) + " past the staircase point " +
-                              format_point(lower_[far].p) + " (next " + format_point(p) + ")",
-                          lower_[far].p);
+  *failure = detail::NoTriangulation("no non-obtuse triangulation of the boundary band of ring " +
+                                         std::to_string(ring_) + " past the staircase point " +
+                                         format_point(lower_[far].p) + " (next " + format_point(p) + ")",
+                                     lower_[far].p);
   return std::nullopt;
 }
 

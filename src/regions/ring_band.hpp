@@ -77,6 +77,18 @@ struct RingBandOptions {
   // none: the band is the same either way, and the bar spares the states
   // that only worse triangles reach (ring_band.cpp, run). 0: no first bar.
   double first_bar_deg = 25.0;
+  // The first tier's band or none: the lean tier's where the ring has lean
+  // fans, else the full program's with every angle above first_bar_deg (no
+  // search without the bar, no dense tier); where it finds none, the band
+  // is refused (detail::NoTriangulation). nicemesh::mesh runs its short
+  // tooth crawl so (engine_stages.hpp, kShortCrawlGenerations): the long
+  // crawl follows where a band is refused, so a short crawl is kept only
+  // where its bands come as easily as the long crawl's mostly do (on the
+  // 37 CGAL-table files: 4.67 s against 4.48 with the long crawl alone;
+  // with every tier in the short run 6.67 s, the band program's slow tiers
+  // rescuing bands past the short crawl's ends with smaller angles, the
+  // census's worst 20.16 degrees against 23.88 so).
+  bool first_bar_only = false;
   // Before first_bar_deg the program tries this higher bar (0: none): the
   // band is again the same (the best one, if its score is above the bar;
   // otherwise the search goes on with first_bar_deg), and a higher bar

@@ -62,7 +62,18 @@ constexpr int kSizeChangeFloor = 182;  // of 182
 // the cut below 68 but leaves of two sizes along its wide cuts, obtuse
 // 21.93 (a 67-degree corner) and reflex 181-269 25.51 (classify.hpp,
 // wide_cut_segments).
-constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
+// Since session 33 the engine first meshes with the short tooth crawl
+// (engine_stages.hpp, kShortCrawlGenerations: the small size follows the
+// ring for 16 cells, not 1,000), keeping it only where every band comes
+// from the band program's first tier above 25 degrees, and the obtuse and
+// reflex rows keep more: 26.04, 26.57 and 26.00 (the long crawl where the
+// short one's bands fall below the bar). With every tier in the short run
+// they fell to 22.43, 20.16 and 20.16 (a ring piece of 0.79 over a band
+// 0.29 deep where the short crawl stopped). With Options::grade_boundary
+// off (the long crawl alone) the floors of session 26 hold
+// (kOffGridFineFloor).
+constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 26.0, 26.5, 25.9};
+constexpr double kOffGridFineFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
 
 struct Row {
   std::string name;
@@ -74,12 +85,12 @@ struct Row {
 // Meshes one configuration and files the outcome in `row`; a bad mesh adds
 // a test failure.
 void run_case(Row& row, const std::string& name, const std::vector<std::vector<Point>>& rings,
-              double input_angle) {
+              double input_angle, const Options& options = {}) {
   ++row.cases;
   const Domain domain = Domain::from_rings(rings);
   Result result;
   try {
-    result = mesh(domain);
+    result = mesh(domain, options);
   } catch (const MeshingError& e) {
     ++row.refused;
     if (row.first_refusal.empty()) row.first_refusal = name + ": " + e.what();
@@ -220,11 +231,11 @@ struct OffGridRow {
   double floor;  // smallest Steiner angle measured over the row
 };
 
-void run_off_grid_rows(const std::vector<OffGridRow>& specs) {
+void run_off_grid_rows(const std::vector<OffGridRow>& specs, const Options& options = {}) {
   std::vector<Row> rows;
   for (const OffGridRow& spec : specs) {
     Row row;
-    row.name = "vertex off the grid, " + spec.name;
+    row.name = "vertex off the grid, " + spec.name + (options.grade_boundary ? "" : " (--fine-boundary)");
     for (double theta : spec.thetas)
       for (double phi : {3.0, 7.0, 17.0, 31.0, 44.0})
         for (const Point offset :
@@ -234,7 +245,7 @@ void run_off_grid_rows(const std::vector<OffGridRow>& specs) {
           run_case(row,
                    "vertex theta " + std::to_string(theta) + " phi " + std::to_string(phi) + " offset (" +
                        std::to_string(offset.x) + ", " + std::to_string(offset.y) + ")",
-                   {ring}, theta);
+                   {ring}, theta, options);
         }
     rows.push_back(row);
   }
@@ -265,16 +276,28 @@ TEST(GeneralCensus, ObtuseAndReflexVerticesOffTheGrid) {
                      {"reflex 271-359", angles_from(271, 359, 4), kOffGridFloor[6]}});
 }
 
+// The same rows with the long crawl alone (Options::grade_boundary off,
+// the CLI's --fine-boundary): the floors measured before the short crawl.
+TEST(GeneralCensus, ObtuseAndReflexVerticesOffTheGridFineBoundary) {
+  Options fine;
+  fine.grade_boundary = false;
+  run_off_grid_rows({{"obtuse 91-179", angles_from(91, 179, 4), kOffGridFineFloor[4]},
+                     {"reflex 181-269", angles_from(181, 269, 4), kOffGridFineFloor[5]},
+                     {"reflex 271-359", angles_from(271, 359, 4), kOffGridFineFloor[6]}},
+                    fine);
+}
+
 // Vertices within a degree of straight on either side (classify.hpp,
 // nearly_straight_within_deg: their clearances differ from the other
 // slanted vertices'), which the rows above step over (179 is 1.0 from
 // straight). Session 31: 200 of 200 mesh, the smallest Steiner angle
 // 27.12 (theta 180.95, phi 44), with the nearly straight convex clearance
-// of 1.25 cells as with 1.0 before it.
+// of 1.25 cells as with 1.0 before it; 26.57 with session 33's short
+// crawl first.
 TEST(GeneralCensus, NearlyStraightVerticesOffTheGrid) {
   run_off_grid_rows({{"nearly straight 179.05-180.95",
                       {179.05, 179.5, 179.9, 179.99, 179.9999, 180.0001, 180.01, 180.1, 180.5, 180.95},
-                      27.1}});
+                      26.5}});
 }
 
 // Squares of side 10 sqrt(2) rotated by alpha (their corners on a circle

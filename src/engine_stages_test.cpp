@@ -1,0 +1,90 @@
+// The tooth crawls nicemesh::mesh tries in turn (engine_stages.hpp,
+// kShortCrawlGenerations): the short crawl where every band past its ends
+// comes from the band program's first tier, the long one where one does
+// not, and no second run after any other error.
+#include "engine_stages.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nicemesh/nicemesh.hpp>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "gen/general_gen.hpp"
+#include "io/formats.hpp"
+#include "regions/no_triangulation.hpp"
+#include "support/mesh_verdict.hpp"
+
+namespace nicemesh {
+namespace {
+
+testsupport::MeshBounds general_bounds() {
+  testsupport::MeshBounds bounds;
+  bounds.max_angle = 90.0 + 2e-7;  // G2 within its rounding tolerance (the exact checker decides)
+  return bounds;
+}
+
+// poly2tri's polygon_test_02.dat (tests/data/PROVENANCE.md): the long
+// crawl takes the small size of its notch along the whole ring (20,323
+// triangles when measured), the short one stops it after 16 cells and
+// every band past its ends comes from the band program's first tier
+// (3,492 triangles).
+TEST(BoundaryGrading, ShortCrawlMakesFewerTrianglesWhereTheBandsFit) {
+  const Domain d =
+      io::read_domain(std::string(NICEMESH_SOURCE_DIR) + "/tests/data/meshes/polygon_test_02.dat");
+  const Result graded = mesh(d);
+  Options fine;
+  fine.grade_boundary = false;
+  const Result long_crawl = mesh(d, fine);
+  EXPECT_EQ(graded.report.crawl_generations, detail::kShortCrawlGenerations);
+  EXPECT_EQ(long_crawl.report.crawl_generations, detail::kLongCrawlGenerations);
+  EXPECT_LT(3 * graded.mesh.triangles.size(), long_crawl.mesh.triangles.size());
+  EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
+  EXPECT_EQ(testsupport::mesh_problems(d, long_crawl, general_bounds()), "");
+}
+
+// Slit 7000 of the 140-run (offset by 1e6): with the short crawl alone the
+// engine refuses it (an angle below 20 degrees beside a crawl's end); the
+// ladder then meshes it with the long crawl, the same mesh as the long
+// crawl alone.
+TEST(BoundaryGrading, LongCrawlWhereTheShortOneLeavesNoTriangulation) {
+  const testgen::general::GeneratedDomain slit = testgen::general::generate_general(
+      testgen::general::Family::slit, 7000, testgen::Transform::offset_1e6);
+  const Domain d = slit.domain();
+  const int short_only[] = {detail::kShortCrawlGenerations};
+  const int long_only[] = {detail::kLongCrawlGenerations};
+  EXPECT_THROW(detail::mesh_with_crawls(d, {}, short_only), detail::NoTriangulation);
+  const Result graded = mesh(d);
+  const Result long_crawl = detail::mesh_with_crawls(d, {}, long_only);
+  EXPECT_EQ(graded.report.crawl_generations, detail::kLongCrawlGenerations);
+  EXPECT_EQ(graded.mesh.vertices, long_crawl.mesh.vertices);
+  EXPECT_EQ(graded.mesh.triangles, long_crawl.mesh.triangles);
+  testsupport::MeshBounds bounds = general_bounds();
+  bounds.min_angle = std::min(20.0, slit.min_angle_deg) - 1e-7;  // G3 at its input vertices, less rounding
+  EXPECT_EQ(testsupport::mesh_problems(d, graded, bounds), "");
+}
+
+// The cell limit is no refusal for want of a construction: a longer crawl
+// only makes more cells, so the first run's error is the engine's.
+TEST(BoundaryGrading, OtherErrorsEndTheRun) {
+  const Domain d = Domain::from_rings({{{0, 0}, {10, 0}, {10, 10}, {0, 10.3}}});
+  Options tiny;
+  tiny.max_cells = 8;
+  try {
+    mesh(d, tiny);
+    FAIL() << "a tree of 8 cells meshed a slanted quadrilateral";
+  } catch (const detail::NoTriangulation& e) {
+    FAIL() << "the cell limit came as a refusal for want of a construction: " << e.what();
+  } catch (const MeshingError& e) {
+    EXPECT_NE(std::string(e.what()).find("Options::max_cells"), std::string::npos) << e.what();
+  }
+  const int none[] = {0};
+  EXPECT_THROW(detail::mesh_with_crawls(d, {}, std::span<const int>()), std::invalid_argument);
+  EXPECT_THROW(detail::mesh_with_crawls(d, {}, none), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace nicemesh
