@@ -3,8 +3,9 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees,
-// first with a short tooth crawl and, where that leaves a band or a wedge
-// with no triangulation, again with the long one (engine_stages.hpp).
+// first with a short tooth crawl (its bands from the band program's first
+// tier only) and, where that run is refused for want of a construction,
+// again with the long crawl (engine_stages.hpp).
 #include <chrono>
 #include <cmath>
 #include <limits>

@@ -84,7 +84,7 @@ struct RingBandOptions {
   // tooth crawl so (engine_stages.hpp, kShortCrawlGenerations): the long
   // crawl follows where a band is refused, so a short crawl is kept only
   // where its bands come as easily as the long crawl's mostly do (on the
-  // 37 CGAL-table files: 4.67 s against 4.48 with the long crawl alone;
+  // 37 CGAL-table files: 4.56 s against 4.48 with the long crawl alone;
   // with every tier in the short run 6.67 s, the band program's slow tiers
   // rescuing bands past the short crawl's ends with smaller angles, the
   // census's worst 20.16 degrees against 23.88 so).
