@@ -43,7 +43,7 @@ constexpr double kMinAngleGuarantee = 20.0;
 // refused), 16 1,030,211 (1), 8 994,975 (3); 16 with the first tier only,
 // as kept, 1,213,279 (4 files meshed with the long crawl).
 constexpr int kShortCrawlGenerations = 16;
-constexpr int kLongCrawlGenerations = 1000;
+constexpr int kLongCrawlGenerations = regions::kLongToothCrawl;
 
 // Not copyable or movable: the feature tree refers to `boundary`.
 class EngineStages {

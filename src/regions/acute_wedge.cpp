@@ -156,15 +156,20 @@ std::vector<double> strip_heights(const std::vector<double>& far, double y_far, 
   return heights;
 }
 
+// The blend slots of a strip over far intervals (far.size() - 1 of them):
+// blend_count unclamped, then as many clamped; one, unclamped, over at most
+// two intervals (no interior near points: the blend does not matter).
+int blend_slots(const std::vector<double>& far, int blend_count) {
+  return far.size() - 1 <= 2 ? 1 : 2 * blend_count;
+}
+
 // Calls visit(slot, h, blend, clamp) for every blended trial strip (the
-// heights of strip_heights times the blend slots, unclamped then clamped)
-// until it returns false.
+// heights of strip_heights times the blend slots) until it returns false.
 template <class Visit>
 void for_each_blended_trial(const std::vector<double>& far, double y_far, const Legs& legs, int height_count,
                             int blend_count, Visit visit) {
-  const std::size_t n = far.size() - 1;
-  if (n <= 2) blend_count = 1;  // no interior near points: the blend does not matter
-  const int slots = blend_count * (n <= 2 ? 1 : 2);
+  const int slots = blend_slots(far, blend_count);
+  if (slots == 1) blend_count = 1;
   for (const double h : strip_heights(far, y_far, legs, height_count))
     for (int slot = 0; slot < slots; ++slot) {
       const int b = slot % blend_count;
@@ -178,8 +183,7 @@ void for_each_blended_trial(const std::vector<double>& far, double y_far, const 
 // best first.
 std::vector<StripPlan> strips_per_blend(const std::vector<double>& far, double y_far, const Legs& legs,
                                         int height_count, int blend_count) {
-  const std::size_t n = far.size() - 1;
-  std::vector<StripPlan> best(static_cast<std::size_t>((n <= 2 ? 1 : blend_count) * (n <= 2 ? 1 : 2)));
+  std::vector<StripPlan> best(static_cast<std::size_t>(blend_slots(far, blend_count)));
   for_each_blended_trial(far, y_far, legs, height_count, blend_count,
                          [&](std::size_t slot_index, double h, double blend, double clamp) {
                            StripPlan& slot = best[slot_index];

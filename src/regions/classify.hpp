@@ -38,6 +38,9 @@ struct Classification {
   std::vector<Staircase> stairs;
 };
 
+// The long tooth crawl (ClassifyOptions::tooth_generations), in generations.
+inline constexpr int kLongToothCrawl = 1000;
+
 struct ClassifyOptions {
   double alpha = 0.5;
   // The clearance from a slanted edge, in cell sides: from
@@ -142,10 +145,10 @@ struct ClassifyOptions {
   // split because of a finer interior neighbour that is the child of a
   // split tooth of this generation or later do not count, so the small size
   // follows the ring for at most this many cells beyond where it starts.
-  // 1,000 is the long crawl that every domain the engine meshes was first
-  // measured with; nicemesh::mesh tries detail::kShortCrawlGenerations
+  // kLongToothCrawl is the crawl that every domain the engine meshes was
+  // first measured with; nicemesh::mesh tries detail::kShortCrawlGenerations
   // first (engine_stages.hpp). Below 65,535 (16 bits per cell).
-  int tooth_generations = 1000;
+  int tooth_generations = kLongToothCrawl;
   // Deep column tips (classify.cpp, Classifier::deep_column_tips): split the
   // band leaf beyond the end of an interior column one leaf wide where the
   // band ahead is a dead end of a channel. Off only to measure it.

@@ -248,13 +248,16 @@ class RectilinearBand {
     std::vector<std::uint8_t> side_mid;
   };
 
-  // A construction that does not fit is the engine's refusal
-  // (NoTriangulation); an "internal:" failure is a bug.
+  // A construction that does not fit: the engine's refusal (NoTriangulation).
   [[noreturn]] void fail(const std::string& what, const Point& where) const {
-    const std::string message =
-        "boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + format_point(where);
-    if (what.starts_with("internal:")) throw MeshingError(message, where);
-    throw detail::NoTriangulation(message, where);
+    throw detail::NoTriangulation(message(what, where), where);
+  }
+  // A broken invariant: a bug, never a refusal to retry.
+  [[noreturn]] void internal_error(const std::string& what, const Point& where) const {
+    throw MeshingError(message("internal: " + what, where), where);
+  }
+  std::string message(const std::string& what, const Point& where) const {
+    return "boundary band of ring " + std::to_string(ring_) + ": " + what + " near " + format_point(where);
   }
   const Point& P(std::size_t k) const { return stairs_.vertices[mandatory_[k % mandatory_.size()]].p; }
   Point dir(std::size_t k) const { return unit_axis(P(k), P(k + 1)); }
@@ -383,7 +386,7 @@ void RectilinearBand::read_staircase() {
   if (mandatory_.size() < 4) fail("staircase has fewer than 4 vertices", v_[0]);
   for (std::size_t k = 0; k < mandatory_.size(); ++k)
     if ((P(k).x == P(k + 1).x) == (P(k).y == P(k + 1).y))
-      fail("internal: staircase step is not axis-parallel", P(k));
+      internal_error("staircase step is not axis-parallel", P(k));
   stair_used_.assign(sv.size(), 0);
 }
 
@@ -444,7 +447,7 @@ std::vector<RegionVertex> RectilinearBand::stair_between(const Point& from, cons
 
 void RectilinearBand::use_stair_point(const Point& p, const Point& where) {
   auto it = stair_index_.find(geometry::key_of(p));
-  if (it == stair_index_.end()) fail("internal: a band point is not on the staircase", where);
+  if (it == stair_index_.end()) internal_error("a band point is not on the staircase", where);
   stair_used_[it->second] = 1;
   const StairVertex& s = stairs_.vertices[it->second];
   if (s.optional) out_.used_midpoints.push_back({static_cast<std::uint32_t>(s.owner), s.owner_side});
@@ -454,7 +457,7 @@ void RectilinearBand::emit(const std::array<Point, 3>& t) {
   // The angle bound is checked once on the whole mesh (api.cpp); here only
   // what a template must never produce.
   if (!geometry::nice_triangle(t[0], t[1], t[2]))
-    fail("internal: a band template made an obtuse or inverted triangle", t[0]);
+    internal_error("a band template made an obtuse or inverted triangle", t[0]);
   out_.triangles.push_back(t);
 }
 
@@ -465,7 +468,7 @@ std::uint32_t RectilinearBand::edge_at(const Run& r, double s0, double s1) const
     if (lo <= s0 && s1 <= hi) return e_[i];
     if ((i + 1) % m == r.b) break;
   }
-  fail("internal: a band piece straddles a vertex", world(r.t, s0, r.base));
+  internal_error("a band piece straddles a vertex", world(r.t, s0, r.base));
 }
 
 // With midpoints_last, offered side midpoints are tried last: a region that
@@ -560,7 +563,7 @@ void RectilinearBand::plan_run(Run& r) {
   for (std::size_t k = corner_[r.a];; k = (k + 1) % n) {
     r.chain.push_back(k);
     if (k == corner_[r.b] && r.chain.size() > 1) break;
-    if (r.chain.size() > n + 1) fail("internal: staircase chain does not reach the next corner", v_[r.b]);
+    if (r.chain.size() > n + 1) internal_error("staircase chain does not reach the next corner", v_[r.b]);
   }
   const std::size_t L = r.chain.size() - 1;
   r.items.push_back({0, kind_[r.a] == Kind::reflex ? std::size_t{2} : std::size_t{0}, r.a});
@@ -721,7 +724,7 @@ void RectilinearBand::plain_columns(Run& r) {
     if ((ml || mr) && d_of(r, c) < s1 - s0) {
       // Shallow column taking a side midpoint: two half columns.
       const StairVertex* tm = top_midpoint(r, c);
-      if (tm == nullptr) fail("internal: a shallow column was asked for a side midpoint", bl);
+      if (tm == nullptr) internal_error("a shallow column was asked for a side midpoint", bl);
       use_stair_point(tm->p, bl);
       const Point bm = world(r.t, (s0 + s1) / 2, r.base);
       rectangle(bl, bm, tm->p, tl, ml, false);
@@ -769,7 +772,7 @@ BandResult RectilinearBand::run() {
   }
   for (Run& r : runs) plain_columns(r);
   for (std::size_t k : mandatory_)
-    if (!stair_used_[k]) fail("internal: a staircase vertex is not used by the band", stairs_.vertices[k].p);
+    if (!stair_used_[k]) internal_error("a staircase vertex is not used by the band", stairs_.vertices[k].p);
   return std::move(out_);
 }
 
