@@ -3,9 +3,11 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees,
-// first with a short tooth crawl (its bands from the band program's first
-// tier only) and, where that run is refused for want of a construction,
-// again with the long crawl (engine_stages.hpp).
+// first with coarse boundary cells and a short tooth crawl, then with the
+// default cells and the short crawl (both runs' bands from the band
+// program's first tier only) and, where those runs are refused for want of
+// a construction, with the long crawl (engine_stages.hpp).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "domain/boundary.hpp"
 #include "domain/valid_domain.hpp"
 #include "engine_stages.hpp"
 #include "geometry/format.hpp"
@@ -71,18 +74,22 @@ void check_size(const Mesh& m, const Options& o) {
 }
 
 // One run of the engine on the validated domain with the tooth crawl's
-// limit `tooth_generations`: the stages of design notes section 2, timed
-// into `result`. With `bands_above_first_bar` the general bands keep only
+// limit and the cells of `run` (coarse_cells only if `coarse`): the stages
+// of design notes section 2, timed into `result`. With `bands_above_first_bar` the general bands keep only
 // triangulations whose every angle is above RingBandOptions::first_bar_deg
 // (25 degrees) and refuse the ring otherwise, without the program's slower
 // tiers (RingBandOptions::first_bar_only).
-void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_generations,
+void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_generations, bool coarse,
                bool bands_above_first_bar, Result& result, StageClock& clock) {
   // The engine meshes the reduced domain, without the cut triangles; the
   // wedges join it at the end, on the points its bands put on each cut.
   quadtree::RefineOptions ro;
   ro.max_cell = max_cell_for(options);
   ro.max_cells = options.max_cells;
+  if (coarse) {
+    ro.reach = detail::kCoarseReach;
+    ro.vertex_block = detail::kCoarseVertexBlock;
+  }
   detail::EngineStages stages(vd, ro);
   stages.tree.refine();
   clock.lap("quadtree");
@@ -94,7 +101,9 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
   regions::RingBandOptions band_options;
   band_options.first_bar_only = bands_above_first_bar;
   std::vector<regions::BandResult> bands = stages.ring_bands(cls, band_options);
-  regions::BandResult wedges = stages.acute_wedges(bands);
+  // G3's c, or the coarse run's higher floor (engine_stages.hpp).
+  const double min_angle = coarse ? detail::kCoarseMinAngle : kMinAngleGuarantee;
+  regions::BandResult wedges = stages.acute_wedges(bands, min_angle);
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
 
@@ -106,14 +115,15 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
   // G3: every angle >= min(c, beta_v), beta_v the input angle of the wedge
   // the corner lies in; at a Steiner point (or an input vertex whose angle is
   // at least c) that is c. Never return a mesh that breaks it.
-  if (result.report.min_angle_deg < kMinAngleGuarantee) {
+  if (result.report.min_angle_deg < min_angle) {
     std::vector<detail::InputCorner> corners;
     corners.reserve(stages.input_boundary.vertices.size());
     for (std::uint32_t v = 0; v < stages.input_boundary.vertices.size(); ++v)
       corners.push_back({stages.input_boundary.vertices[v], stages.input_boundary.interior_angle_deg(v)});
-    detail::check_min_angles(result.mesh, corners, kMinAngleGuarantee);
+    detail::check_min_angles(result.mesh, corners, min_angle);
   }
   result.report.crawl_generations = tooth_generations;
+  result.report.coarse_cells = coarse;
   clock.lap("quality");
 }
 
@@ -121,31 +131,35 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
 
 namespace detail {
 
-Result mesh_with_crawls(const Domain& domain, const Options& options,
-                        std::span<const int> tooth_generations) {
+Result mesh_with_runs(const Domain& domain, const Options& options, std::span<const EngineRun> runs) {
   if (!(options.max_area >= 0) || !(options.max_size >= 0) || std::isinf(options.max_area) ||
       std::isinf(options.max_size))
     throw InputError("max_area and max_size must be finite and >= 0");
-  if (tooth_generations.empty()) throw std::invalid_argument("mesh_with_crawls: no tooth crawl to try");
+  if (runs.empty()) throw std::invalid_argument("mesh_with_runs: no run to try");
   Result result;
   StageClock clock(result.report, options.timings);
   const detail::ValidDomain vd = detail::validate(domain);
   result.report.warnings = vd.warnings;
+  const std::vector<bool> slanted = detail::Boundary(vd).slanted_rings();
+  const bool every_ring_slanted = std::all_of(slanted.begin(), slanted.end(), [](bool s) { return s; });
   clock.lap("validate");
   // A refusal for want of a construction (NoTriangulation) moves on to the
-  // next, longer crawl; the last one's refusal is the engine's. Every run
-  // but the last keeps only bands above the first bar (mesh_once): where
-  // the bands past a short crawl's ends fit only with smaller angles, or
-  // only through the band program's slow tiers, the next crawl runs
-  // instead. Any other error (a failed verification, the cell limit) ends
-  // the run at once. The stages' times add up over the runs (the JSON
-  // report sums a stage's pieces).
+  // next run; the last one's refusal is the engine's. Every run but the
+  // last keeps only bands above the first bar (mesh_once): where the bands
+  // past a short crawl's ends (or beside coarse cells) fit only with
+  // smaller angles, or only through the band program's slow tiers, the
+  // next run goes on instead. Any other error (a failed verification, the
+  // cell limit) ends the run at once. The stages' times add up over the
+  // runs (the JSON report sums a stage's pieces).
   for (std::size_t k = 0;; ++k) {
+    const bool last = k + 1 == runs.size();
+    if (runs[k].coarse_cells && !every_ring_slanted && !last) continue;
     try {
-      mesh_once(vd, options, tooth_generations[k], k + 1 < tooth_generations.size(), result, clock);
+      mesh_once(vd, options, runs[k].tooth_generations, runs[k].coarse_cells && every_ring_slanted, !last,
+                result, clock);
       return result;
     } catch (const detail::NoTriangulation&) {
-      if (k + 1 == tooth_generations.size()) throw;
+      if (last) throw;
       clock.lap("refused run");  // the refused run's time after its last finished stage
     }
   }
@@ -154,10 +168,13 @@ Result mesh_with_crawls(const Domain& domain, const Options& options,
 }  // namespace detail
 
 Result mesh(const Domain& domain, const Options& options) {
-  static constexpr int kGraded[] = {detail::kShortCrawlGenerations, detail::kLongCrawlGenerations};
-  static constexpr int kLongOnly[] = {detail::kLongCrawlGenerations};
-  return options.grade_boundary ? detail::mesh_with_crawls(domain, options, kGraded)
-                                : detail::mesh_with_crawls(domain, options, kLongOnly);
+  using detail::EngineRun;
+  static constexpr EngineRun kGraded[] = {{detail::kShortCrawlGenerations, true},
+                                          {detail::kShortCrawlGenerations, false},
+                                          {detail::kLongCrawlGenerations, false}};
+  static constexpr EngineRun kFine[] = {{detail::kLongCrawlGenerations, false}};
+  return options.grade_boundary ? detail::mesh_with_runs(domain, options, kGraded)
+                                : detail::mesh_with_runs(domain, options, kFine);
 }
 
 }  // namespace nicemesh

@@ -34,8 +34,9 @@ std::vector<regions::BandResult> EngineStages::ring_bands(const regions::Classif
   return bands;
 }
 
-regions::BandResult EngineStages::acute_wedges(std::vector<regions::BandResult>& bands) const {
-  return regions::mesh_acute_cuts(reduced, boundary, cuts, bands, kMinAngleGuarantee);
+regions::BandResult EngineStages::acute_wedges(std::vector<regions::BandResult>& bands,
+                                               double min_angle_deg) const {
+  return regions::mesh_acute_cuts(reduced, boundary, cuts, bands, min_angle_deg);
 }
 
 }  // namespace nicemesh::detail

@@ -27,8 +27,9 @@ namespace nicemesh::detail {
 constexpr double kMinAngleGuarantee = 20.0;
 
 // The short tooth crawl (regions::ClassifyOptions::tooth_generations) that
-// nicemesh::mesh tries first; where it ends in a refusal for want of a
-// construction (regions/no_triangulation.hpp), the long crawl of
+// nicemesh::mesh tries first (with the coarse cells below, then with the
+// default ones); where it ends in a refusal for want of a construction
+// (regions/no_triangulation.hpp), the long crawl of
 // kLongCrawlGenerations follows, the engine of every measurement before
 // session 33. The crawl carries the smallest cell size along the ring, one
 // cell a generation; the long one runs along whole edges (on
@@ -67,8 +68,11 @@ class EngineStages {
                                               regions::RingBandOptions options = {}) const;
 
   // The acute wedges on the points the bands put on the cuts (takes those
-  // ring pieces out of `bands`), as one more band.
-  regions::BandResult acute_wedges(std::vector<regions::BandResult>& bands) const;
+  // ring pieces out of `bands`), as one more band, with no angle below
+  // `min_angle_deg` (at an input vertex, below the smaller of it and the
+  // input angle).
+  regions::BandResult acute_wedges(std::vector<regions::BandResult>& bands,
+                                   double min_angle_deg = kMinAngleGuarantee) const;
 
   const ValidDomain& input;
   const Boundary input_boundary;
@@ -78,12 +82,48 @@ class EngineStages {
   quadtree::FeatureTree tree;
 };
 
-// nicemesh::mesh with the given tooth crawls tried in turn (each at most
-// 65,534 generations): the first run that meshes is the result; a refusal
-// for want of a construction (NoTriangulation) moves on to the next crawl,
-// the last one's is thrown, and any other error ends the run at once.
-// nicemesh::mesh is {kShortCrawlGenerations, kLongCrawlGenerations}; the
-// tests mesh with one crawl alone to compare.
-Result mesh_with_crawls(const Domain& domain, const Options& options, std::span<const int> tooth_generations);
+// One run of nicemesh::mesh's ladder (mesh_with_runs).
+struct EngineRun {
+  int tooth_generations = kLongCrawlGenerations;  // at most 65,534
+  // The quadtree's coarse boundary cells (kCoarseReach, kCoarseVertexBlock)
+  // instead of RefineOptions' defaults. Only on domains whose every ring
+  // has a slanted edge: rect_band, which meshes the rectilinear rings,
+  // needs the defaults' 7 x 7 vertex blocks and split rules (with the
+  // coarse cells its staircase corners stop matching the ring's).
+  bool coarse_cells = false;
+};
+
+// The coarse cells of nicemesh::mesh's first run: a cell sees the features
+// within 0.75 of its side (RefineOptions::reach, 1.5 by default) and every
+// input vertex has a 3 x 3 block of equal cells (vertex_block 1, 3 by
+// default), so the cells near a feature are about twice as large. Measured
+// as the first run of the ladder before the two of session 33, on the 37
+// CGAL-table files (median ratio to CGAL's triangles / triangles in all /
+// files the coarse run meshed): reach 1.0 with 3 x 3 blocks 74.3 /
+// 1,084,447 / 24; 0.75 with 5 x 5 66.0 / 829,722 / 27; 0.75 with 3 x 3 60.8
+// / 650,941 / 25 (kept); 0.75 with 1 x 1 57.6 / 843,749 / 24; 0.6 with 3 x 3
+// 80.6 / 834,451 / 17; without it 93.2 / 1,213,279. With 0.5 and 5 x 5
+// blocks as the only run, 10 of the 37 were refused.
+constexpr double kCoarseReach = 0.75;
+constexpr int kCoarseVertexBlock = 1;
+// ... and a mesh of the coarse run is kept only if every angle is at
+// least this (at an input vertex, at least the smaller of this and its
+// input angle), the band program's first bar (RingBandOptions::
+// first_bar_deg), so the coarse cells cost no angle below 25 degrees
+// that the default cells would not: their acute wedges went down to 21.28
+// degrees in the census (acute vertices off the grid, 62.5 to 70 degrees),
+// against 25.5 with the default cells.
+constexpr double kCoarseMinAngle = 25.0;
+
+// nicemesh::mesh with the given runs tried in turn: the first run that
+// meshes is the result; a refusal for want of a construction
+// (NoTriangulation) moves on to the next run, the last one's is thrown, and
+// any other error ends the run at once. Every run but the last keeps only
+// bands above the band program's first bar (RingBandOptions::first_bar_only).
+// A coarse run that is not the last is skipped on a domain with a
+// rectilinear ring; a last one runs there with the default cells.
+// nicemesh::mesh is {coarse, kShortCrawlGenerations}, {kShortCrawlGenerations},
+// {kLongCrawlGenerations}; the tests mesh with one run alone to compare.
+Result mesh_with_runs(const Domain& domain, const Options& options, std::span<const EngineRun> runs);
 
 }  // namespace nicemesh::detail

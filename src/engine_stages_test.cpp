@@ -1,7 +1,8 @@
-// The tooth crawls nicemesh::mesh tries in turn (engine_stages.hpp,
-// kShortCrawlGenerations): the short crawl where every band past its ends
-// comes from the band program's first tier, the long one where one does
-// not, and no second run after any other error.
+// The runs nicemesh::mesh tries in turn (engine_stages.hpp, EngineRun):
+// coarse boundary cells where every ring is slanted and the bands beside
+// them fit, the short crawl where every band past its ends comes from the
+// band program's first tier, the long one where one does not, and no
+// second run after any other error.
 #include "engine_stages.hpp"
 
 #include <gtest/gtest.h>
@@ -41,30 +42,75 @@ TEST(BoundaryGrading, ShortCrawlMakesFewerTrianglesWhereTheBandsFit) {
   const Result long_crawl = mesh(d, fine);
   EXPECT_EQ(graded.report.crawl_generations, detail::kShortCrawlGenerations);
   EXPECT_EQ(long_crawl.report.crawl_generations, detail::kLongCrawlGenerations);
+  EXPECT_FALSE(graded.report.coarse_cells);  // no band beside the coarse cells above 25 degrees
+  EXPECT_FALSE(long_crawl.report.coarse_cells);
   EXPECT_LT(3 * graded.mesh.triangles.size(), long_crawl.mesh.triangles.size());
   EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
   EXPECT_EQ(testsupport::mesh_problems(d, long_crawl, general_bounds()), "");
 }
 
-// Slit 7000 of the 140-run (offset by 1e6): with the short crawl alone the
-// engine refuses it (an angle below 20 degrees beside a crawl's end); the
-// ladder then meshes it with the long crawl, the same mesh as the long
-// crawl alone.
+// Slit 7000 of the 140-run (offset by 1e6): with the short crawl the
+// engine refuses it (with the default cells an angle below 20 degrees
+// beside a crawl's end); the ladder then meshes it with the long crawl, the
+// same mesh as the long crawl alone.
 TEST(BoundaryGrading, LongCrawlWhereTheShortOneLeavesNoTriangulation) {
   const testgen::general::GeneratedDomain slit = testgen::general::generate_general(
       testgen::general::Family::slit, 7000, testgen::Transform::offset_1e6);
   const Domain d = slit.domain();
-  const int short_only[] = {detail::kShortCrawlGenerations};
-  const int long_only[] = {detail::kLongCrawlGenerations};
-  EXPECT_THROW(detail::mesh_with_crawls(d, {}, short_only), detail::NoTriangulation);
+  // nicemesh::mesh's first two runs (the coarse cells, then the default
+  // ones, with the short crawl), the second one with every band tier.
+  const detail::EngineRun short_runs[] = {{detail::kShortCrawlGenerations, true},
+                                          {detail::kShortCrawlGenerations, false}};
+  const detail::EngineRun long_only[] = {{detail::kLongCrawlGenerations, false}};
+  EXPECT_THROW(detail::mesh_with_runs(d, {}, short_runs), detail::NoTriangulation);
   const Result graded = mesh(d);
-  const Result long_crawl = detail::mesh_with_crawls(d, {}, long_only);
+  const Result long_crawl = detail::mesh_with_runs(d, {}, long_only);
   EXPECT_EQ(graded.report.crawl_generations, detail::kLongCrawlGenerations);
+  EXPECT_FALSE(graded.report.coarse_cells);
   EXPECT_EQ(graded.mesh.vertices, long_crawl.mesh.vertices);
   EXPECT_EQ(graded.mesh.triangles, long_crawl.mesh.triangles);
   testsupport::MeshBounds bounds = general_bounds();
   bounds.min_angle = std::min(20.0, slit.min_angle_deg) - 1e-7;  // G3 at its input vertices, less rounding
   EXPECT_EQ(testsupport::mesh_problems(d, graded, bounds), "");
+}
+
+// poly2tri's star.dat (tests/data/PROVENANCE.md): every ring is slanted
+// and the bands beside the coarse cells fit above 25 degrees, so the first
+// run's mesh is the result (715 triangles when measured, against 1,637
+// with the default cells and the short crawl).
+TEST(BoundaryGrading, CoarseCellsFirstWhereEveryRingIsSlanted) {
+  const Domain d = io::read_domain(std::string(NICEMESH_SOURCE_DIR) + "/tests/data/meshes/star.dat");
+  const Result graded = mesh(d);
+  const detail::EngineRun default_cells[] = {{detail::kShortCrawlGenerations, false}};
+  const Result fine = detail::mesh_with_runs(d, {}, default_cells);
+  EXPECT_TRUE(graded.report.coarse_cells);
+  EXPECT_EQ(graded.report.crawl_generations, detail::kShortCrawlGenerations);
+  EXPECT_FALSE(fine.report.coarse_cells);
+  EXPECT_LT(2 * graded.mesh.triangles.size(), fine.mesh.triangles.size());
+  EXPECT_GE(graded.report.min_steiner_angle_deg, 25.0);  // the first run's bands are above the first bar
+  EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
+  EXPECT_EQ(testsupport::mesh_problems(d, fine, general_bounds()), "");
+}
+
+// A square hole in a slanted quadrilateral: rect_band meshes the hole's
+// ring and needs the default cells, so the coarse run is skipped and the
+// mesh is the one of the runs after it.
+TEST(BoundaryGrading, CoarseCellsFirstSkippedWithARectilinearRing) {
+  const Domain d =
+      Domain::from_rings({{{0, 0}, {10, 0}, {10, 10}, {0, 10.3}}, {{4, 4}, {4, 6}, {6, 6}, {6, 4}}});
+  const Result graded = mesh(d);
+  const detail::EngineRun without_coarse[] = {{detail::kShortCrawlGenerations, false},
+                                              {detail::kLongCrawlGenerations, false}};
+  const Result fine = detail::mesh_with_runs(d, {}, without_coarse);
+  EXPECT_FALSE(graded.report.coarse_cells);
+  EXPECT_EQ(graded.mesh.vertices, fine.mesh.vertices);
+  EXPECT_EQ(graded.mesh.triangles, fine.mesh.triangles);
+  EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
+  // A coarse run that is the last one runs there with the default cells.
+  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
+  const Result last = detail::mesh_with_runs(d, {}, coarse_only);
+  EXPECT_FALSE(last.report.coarse_cells);
+  EXPECT_EQ(last.mesh.triangles, fine.mesh.triangles);
 }
 
 // The cell limit is no refusal for want of a construction: a longer crawl
@@ -81,9 +127,9 @@ TEST(BoundaryGrading, OtherErrorsEndTheRun) {
   } catch (const MeshingError& e) {
     EXPECT_NE(std::string(e.what()).find("Options::max_cells"), std::string::npos) << e.what();
   }
-  const int none[] = {0};
-  EXPECT_THROW(detail::mesh_with_crawls(d, {}, std::span<const int>()), std::invalid_argument);
-  EXPECT_THROW(detail::mesh_with_crawls(d, {}, none), std::invalid_argument);
+  const detail::EngineRun none[] = {{0, false}};
+  EXPECT_THROW(detail::mesh_with_runs(d, {}, std::span<const detail::EngineRun>()), std::invalid_argument);
+  EXPECT_THROW(detail::mesh_with_runs(d, {}, none), std::invalid_argument);
 }
 
 }  // namespace

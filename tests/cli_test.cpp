@@ -332,10 +332,11 @@ TEST_F(CliTest, BoundaryOnlyMeshesTheRegionBoundaryAndSaysWhatItLeftOut) {
   EXPECT_EQ(run({"check", input.string(), "out/inst"}).exit_status, 1);
 }
 
-// --fine-boundary runs the long tooth crawl alone (Options::grade_boundary
-// off): on poly2tri's polygon_test_02.dat (tests/data/PROVENANCE.md) more
-// triangles than the default's short crawl; the JSON report says which
-// crawl made the mesh, and both meshes pass `check`.
+// --fine-boundary runs the long tooth crawl alone with the default cells
+// (Options::grade_boundary off): on poly2tri's polygon_test_02.dat
+// (tests/data/PROVENANCE.md) more triangles than the default's short
+// crawl, on its star.dat more than the default's coarse cells; the JSON
+// report says which run made the mesh, and every mesh passes `check`.
 TEST_F(CliTest, FineBoundaryRunsTheLongCrawlAndTheReportSaysSo) {
   const fs::path input = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/meshes/polygon_test_02.dat";
   make_dir("out");
@@ -347,12 +348,31 @@ TEST_F(CliTest, FineBoundaryRunsTheLongCrawlAndTheReportSaysSo) {
   const auto fine_report = nlohmann::json::parse(read_text(dir_ / "out/fine.json"));
   EXPECT_EQ(graded_report["crawl_generations"], 16);
   EXPECT_EQ(fine_report["crawl_generations"], 1000);
+  EXPECT_EQ(graded_report["coarse_cells"], false);  // no band beside the coarse cells above 25 degrees
+  EXPECT_EQ(fine_report["coarse_cells"], false);
   EXPECT_LT(graded_report["triangles"].get<std::size_t>(), fine_report["triangles"].get<std::size_t>());
   for (const char* base : {"out/graded", "out/fine"}) {
     const RunResult checked = run({"check", input.string(), base});
     EXPECT_EQ(checked.exit_status, 0) << base << ": " << checked.out << checked.err;
   }
   EXPECT_EQ(run({"mesh", input.string(), "--fine-boundary=yes"}).exit_status, 2);
+
+  // poly2tri's star.dat: the default's first run, with coarse boundary
+  // cells, makes the mesh; --fine-boundary has the default cells.
+  const fs::path star = fs::path(NICEMESH_SOURCE_DIR) / "tests/data/meshes/star.dat";
+  ASSERT_EQ(run({"mesh", star.string(), "-o", "out/star", "-f", "json", "-q"}).exit_status, 0);
+  ASSERT_EQ(
+      run({"mesh", star.string(), "-o", "out/star_fine", "--fine-boundary", "-f", "json", "-q"}).exit_status,
+      0);
+  const auto star_report = nlohmann::json::parse(read_text(dir_ / "out/star.json"));
+  const auto star_fine = nlohmann::json::parse(read_text(dir_ / "out/star_fine.json"));
+  EXPECT_EQ(star_report["coarse_cells"], true);
+  EXPECT_EQ(star_fine["coarse_cells"], false);
+  EXPECT_LT(star_report["triangles"].get<std::size_t>(), star_fine["triangles"].get<std::size_t>());
+  for (const char* base : {"out/star", "out/star_fine"}) {
+    const RunResult checked = run({"check", star.string(), base});
+    EXPECT_EQ(checked.exit_status, 0) << base << ": " << checked.out << checked.err;
+  }
 }
 
 TEST_F(CliTest, DefaultBaseIsInputStemInCurrentDirectory) {

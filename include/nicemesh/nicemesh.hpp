@@ -71,12 +71,16 @@ struct Options {
   std::size_t max_cells = 100'000'000;
   // Grading along the boundary (README, "General engine"). The smallest
   // cell size near a small feature follows the boundary cell by cell (the
-  // classifier's tooth crawl). true: it follows it for 16 cells where the
-  // boundary bands past that end come from the band program's first tier
-  // with every angle above 25 degrees, and for 1,000 cells on the domains
-  // where they do not (then meshed twice); smaller meshes, e.g. 5.8 times
-  // fewer triangles on poly2tri's polygon_test_02.dat. false: for 1,000
-  // cells everywhere, the engine before session 33.
+  // classifier's tooth crawl). true: on a domain whose every ring has a
+  // slanted edge, first with coarse cells near the boundary (about twice
+  // the default size) and the crawl for 16 cells; then with the default
+  // cells, for 16 cells; each where the boundary bands come from the band
+  // program's first tier with every angle above 25 degrees; otherwise for
+  // 1,000 cells (the domain meshed up to three times). Smaller meshes:
+  // median 60.8 times CGAL's triangles on the 37 CGAL-table files against
+  // 93.2 without the coarse cells and 5.8 times fewer triangles with the
+  // short crawl on poly2tri's polygon_test_02.dat. false: the default cells
+  // and 1,000 generations everywhere, the engine before session 33.
   bool grade_boundary = true;
 };
 
@@ -119,8 +123,12 @@ struct QualityReport {
   // How far the smallest cell size followed the boundary (the tooth
   // crawl, in cells; Options::grade_boundary): 16, or 1,000 where 16 left
   // a boundary band below 25 degrees, an acute wedge or an angle below 20
-  // degrees, or with grade_boundary off.
+  // degrees (with either cells), or with grade_boundary off.
   int crawl_generations = 0;
+  // The quadtree's coarse boundary cells made the mesh (Options::
+  // grade_boundary): the first run, on domains whose every ring has a
+  // slanted edge, where every band beside them fits above 25 degrees.
+  bool coarse_cells = false;
 };
 
 struct Result {

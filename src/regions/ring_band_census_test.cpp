@@ -69,10 +69,17 @@ constexpr int kSizeChangeFloor = 182;  // of 182
 // reflex rows keep more: 26.04, 26.57 and 26.00 (the long crawl where the
 // short one's bands fall below the bar). With every tier in the short run
 // they fell to 22.43, 20.16 and 20.16 (a ring piece of 0.79 over a band
-// 0.29 deep where the short crawl stopped). With Options::grade_boundary
-// off (the long crawl alone) the floors of session 26 hold
-// (kOffGridFineFloor).
-constexpr double kOffGridFloor[7] = {23.8, 24.9, 25.5, 26.9, 26.0, 26.5, 25.9};
+// 0.29 deep where the short crawl stopped). Since session 34 the first run
+// has coarse boundary cells (engine_stages.hpp, kCoarseReach), kept only
+// where every angle is at least 25 degrees (kCoarseMinAngle), and the rows
+// are 25.30, 25.75, 25.40, 26.00, 26.57, 26.57 and 26.19: the acute rows'
+// worst cases mesh with the coarse cells above 25 where the default ones
+// made 23.88, and a few cases with the coarse cells (at 25.40 and 26.00)
+// fall below their default meshes' 25.61 and 27.00; with no floor on the
+// coarse run's angles (c = 20 alone) the acute rows fell to 22.76, 25.75,
+// 21.28 and 26.00. With Options::grade_boundary off (the default cells and
+// the long crawl alone) the floors of session 26 hold (kOffGridFineFloor).
+constexpr double kOffGridFloor[7] = {25.2, 25.7, 25.3, 25.9, 26.5, 26.5, 26.1};
 constexpr double kOffGridFineFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
 
 struct Row {
