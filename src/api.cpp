@@ -94,8 +94,9 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
   stages.tree.refine();
   clock.lap("quadtree");
 
-  const regions::Classification cls =
-      regions::classify(stages.tree, stages.classify_options(tooth_generations));
+  regions::ClassifyOptions classify_options = stages.classify_options(tooth_generations);
+  if (coarse) classify_options.max_staircase_rounds = detail::kCoarseStaircaseRounds;
+  const regions::Classification cls = regions::classify(stages.tree, classify_options);
   clock.lap("regions");
 
   regions::RingBandOptions band_options;

@@ -114,6 +114,14 @@ constexpr int kCoarseVertexBlock = 1;
 // degrees in the census (acute vertices off the grid, 62.5 to 70 degrees),
 // against 25.5 with the default cells.
 constexpr double kCoarseMinAngle = 25.0;
+// ... and its classification gives up (a refusal, so the default cells
+// follow) after this many rounds that end in the staircase matching's
+// splits (ClassifyOptions::max_staircase_rounds). On comb 5020 (offset by
+// 1e6) of the 1,000-run the coarse cells' staircase took 593 such rounds
+// (16.9 s of the coarse run's classification, to end in a refused band;
+// the default cells mesh it in 1.1 s with none), while no coarse run that
+// meshed among 500 domains of the 1,000-run took more than 13.
+constexpr int kCoarseStaircaseRounds = 32;
 
 // nicemesh::mesh with the given runs tried in turn: the first run that
 // meshes is the result; a refusal for want of a construction

@@ -113,6 +113,42 @@ TEST(BoundaryGrading, CoarseCellsFirstSkippedWithARectilinearRing) {
   EXPECT_EQ(last.mesh.triangles, fine.mesh.triangles);
 }
 
+// Spiral 1014 of the long run: with the coarse cells its staircase jumps
+// across a thin arm and does not follow the ring once around. That is a
+// refusal for want of a construction (it was a plain MeshingError, which
+// ended the ladder), so the default cells mesh it.
+TEST(BoundaryGrading, CoarseStaircaseThatMissesTheRingIsARefusal) {
+  const testgen::general::GeneratedDomain spiral =
+      testgen::general::generate_general(testgen::general::Family::spiral, 1014);
+  const Domain d = spiral.domain();
+  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
+  try {
+    detail::mesh_with_runs(d, {}, coarse_only);
+    FAIL() << "the coarse run meshed spiral 1014";
+  } catch (const detail::NoTriangulation& e) {
+    EXPECT_NE(std::string(e.what()).find("does not go once around the ring"), std::string::npos) << e.what();
+  }
+  const Result graded = mesh(d);
+  EXPECT_FALSE(graded.report.coarse_cells);
+  testsupport::MeshBounds bounds = general_bounds();
+  bounds.min_angle = std::min(20.0, spiral.min_angle_deg) - 1e-7;
+  EXPECT_EQ(testsupport::mesh_problems(d, graded, bounds), "");
+}
+
+// Comb 5020 of the 1,000-run (offset by 1e6): the coarse cells' staircase
+// took 593 rounds of splits (16.9 s) before its band was refused; the
+// coarse run now gives up after kCoarseStaircaseRounds of them.
+TEST(BoundaryGrading, CoarseRunGivesUpOnAStaircaseThatKeepsSplitting) {
+  const Domain d = testgen::general::generate_general(testgen::general::Family::comb, 5020).domain();
+  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
+  try {
+    detail::mesh_with_runs(d, {}, coarse_only);
+    FAIL() << "the coarse run meshed comb 5020";
+  } catch (const detail::NoTriangulation& e) {
+    EXPECT_NE(std::string(e.what()).find("rounds of splits"), std::string::npos) << e.what();
+  }
+}
+
 // The cell limit is no refusal for want of a construction: a longer crawl
 // only makes more cells, so the first run's error is the engine's.
 TEST(BoundaryGrading, OtherErrorsEndTheRun) {

@@ -14,6 +14,7 @@
 #include "geometry/format.hpp"
 #include "geometry/point_key.hpp"
 #include "geometry/predicates.hpp"
+#include "regions/no_triangulation.hpp"
 #include "util/huge_pages.hpp"
 
 namespace nicemesh::regions {
@@ -1053,6 +1054,7 @@ void Classifier::update_split_sets(bool all) {
 
 Classification Classifier::run() {
   const auto& boundary = ft_.boundary();
+  int staircase_rounds = 0;  // rounds that ended in the staircase matching's splits
   for (int round = 0; round < opt_.max_rounds; ++round) {
     classify_leaves();
     // The band must not be coarser than the staircase behind it: a band
@@ -1135,6 +1137,11 @@ Classification Classifier::run() {
     }
     if (!matched) {
       if (!split_all(to_split)) throw MeshingError("internal: staircase matching does not settle");
+      if (++staircase_rounds > opt_.max_staircase_rounds)
+        throw detail::NoTriangulation(
+            "the staircase did not match the rings after " + std::to_string(opt_.max_staircase_rounds) +
+                " rounds of splits (the last cell split was at " + geometry::format_point(last_split_) + ")",
+            last_split_);
       continue;
     }
     Classification result;
@@ -1154,11 +1161,13 @@ Classification Classifier::run() {
     return result;
   }
   // Where the refinement still went on: a crawl of tooth generations along
-  // a thin part, as a rule.
-  throw MeshingError("could not separate the boundary bands of the rings after " +
-                         std::to_string(opt_.max_rounds) + " refinement rounds (the last cell split was at " +
-                         geometry::format_point(last_split_) + ")",
-                     last_split_);
+  // a thin part, as a rule. A refusal for want of a construction (the
+  // bands of such a part have none), so the ladder of nicemesh::mesh goes
+  // on to its next run (engine_stages.hpp).
+  throw detail::NoTriangulation(
+      "could not separate the boundary bands of the rings after " + std::to_string(opt_.max_rounds) +
+          " refinement rounds (the last cell split was at " + geometry::format_point(last_split_) + ")",
+      last_split_);
 }
 
 }  // namespace

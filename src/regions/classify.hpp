@@ -141,6 +141,12 @@ struct ClassifyOptions {
   // 6,850, 7,678 and 7,315 rounds (2.8, 3.5 and 5.8 s; 357,000 to 505,000
   // triangles).
   int max_rounds = 20000;
+  // ... of them, the rounds that end in the staircase matching's splits
+  // (each one rebuilds the staircase of the whole tree, tens of
+  // milliseconds on a comb of 45 vertices) before the classifier refuses
+  // with detail::NoTriangulation. The coarse run of nicemesh::mesh sets
+  // detail::kCoarseStaircaseRounds; by default no limit of its own.
+  int max_staircase_rounds = 20000;
   // The tooth crawl's limit (classify.cpp, above Classifier::run): teeth
   // split because of a finer interior neighbour that is the child of a
   // split tooth of this generation or later do not count, so the small size

@@ -1045,10 +1045,16 @@ void RingBand::build_lower() {
     if (d <= -S_ / 2) d += S_;
     P[i] = P[i - 1] + d;
   }
+  // A staircase that does not follow the ring once around (on a thin arm
+  // its positions jump to the ring's other side) has no band between them:
+  // a refusal for want of a construction, not a broken invariant (spiral
+  // 1014 of the long run with the coarse cells of session 34, which mesh
+  // it with the default cells).
   if (std::fabs(P[n] - P[0] - S_) > 1e-6 * S_)
-    throw MeshingError("the staircase of ring " + std::to_string(ring_) +
-                           " does not go once around the ring (near " + format_point(stair_[0].p) + ")",
-                       stair_[0].p);
+    throw detail::NoTriangulation("the staircase of ring " + std::to_string(ring_) +
+                                      " does not go once around the ring (near " + format_point(stair_[0].p) +
+                                      ")",
+                                  stair_[0].p);
   // Nodes: kSlots i the staircase vertex i, kSlots i + 1 the midpoint of a
   // split ear at i, then two points per tent scale at the corner after i.
   lower_.assign(kSlots * n + 1, LowerNode{});
