@@ -173,9 +173,20 @@ Result mesh(const Domain& domain, const Options& options) {
   static constexpr EngineRun kGraded[] = {{detail::kShortCrawlGenerations, true},
                                           {detail::kShortCrawlGenerations, false},
                                           {detail::kLongCrawlGenerations, false}};
+  // With a size bound (max_size or max_area) the coarse run is left out:
+  // the bound sets the resolution, and on issue 3's disk the coarse run is
+  // refused at each of the benchmark's three bounds (ring 0's band has no
+  // angle of 25 degrees beside its coarse cells) and cost 30 to 48 % of
+  // the time (0.34, 1.7 and 5.9 million triangles: 1.31 -> 1.71, 1.55 ->
+  // 2.12, 2.60 -> 3.84 s). Without a bound the engine makes the smallest
+  // mesh it can, and tries it.
+  static constexpr EngineRun kGradedBounded[] = {{detail::kShortCrawlGenerations, false},
+                                                 {detail::kLongCrawlGenerations, false}};
   static constexpr EngineRun kFine[] = {{detail::kLongCrawlGenerations, false}};
-  return options.grade_boundary ? detail::mesh_with_runs(domain, options, kGraded)
-                                : detail::mesh_with_runs(domain, options, kFine);
+  if (!options.grade_boundary) return detail::mesh_with_runs(domain, options, kFine);
+  const bool size_bound = options.max_size > 0 || options.max_area > 0;
+  return size_bound ? detail::mesh_with_runs(domain, options, kGradedBounded)
+                    : detail::mesh_with_runs(domain, options, kGraded);
 }
 
 }  // namespace nicemesh

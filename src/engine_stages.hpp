@@ -131,7 +131,8 @@ constexpr int kCoarseStaircaseRounds = 32;
 // A coarse run that is not the last is skipped on a domain with a
 // rectilinear ring; a last one runs there with the default cells.
 // nicemesh::mesh is {coarse, kShortCrawlGenerations}, {kShortCrawlGenerations},
-// {kLongCrawlGenerations}; the tests mesh with one run alone to compare.
+// {kLongCrawlGenerations}, without the coarse run where the options bound
+// the size (api.cpp); the tests mesh with one run alone to compare.
 Result mesh_with_runs(const Domain& domain, const Options& options, std::span<const EngineRun> runs);
 
 }  // namespace nicemesh::detail

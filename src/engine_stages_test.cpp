@@ -90,6 +90,15 @@ TEST(BoundaryGrading, CoarseCellsFirstWhereEveryRingIsSlanted) {
   EXPECT_GE(graded.report.min_steiner_angle_deg, 25.0);  // the first run's bands are above the first bar
   EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
   EXPECT_EQ(testsupport::mesh_problems(d, fine, general_bounds()), "");
+  // With a size bound the coarse run is left out (api.cpp): the mesh is
+  // the default cells' with the short crawl under the same bound.
+  Options bounded;
+  bounded.max_size = 1e4;  // the star spans about 240: a bound that does not bind
+  const Result with_bound = mesh(d, bounded);
+  const Result fine_with_bound = detail::mesh_with_runs(d, bounded, default_cells);
+  EXPECT_FALSE(with_bound.report.coarse_cells);
+  EXPECT_EQ(with_bound.mesh.triangles, fine_with_bound.mesh.triangles);
+  EXPECT_EQ(with_bound.mesh.triangles, fine.mesh.triangles);
 }
 
 // A square hole in a slanted quadrilateral: rect_band meshes the hole's

@@ -72,7 +72,8 @@ struct Options {
   // Grading along the boundary (README, "General engine"). The smallest
   // cell size near a small feature follows the boundary cell by cell (the
   // classifier's tooth crawl). true: on a domain whose every ring has a
-  // slanted edge, first with coarse cells near the boundary (about twice
+  // slanted edge and with no size bound (max_area and max_size 0), first
+  // with coarse cells near the boundary (about twice
   // the default size) and the crawl for 16 cells; then with the default
   // cells, for 16 cells; each where the boundary bands come from the band
   // program's first tier with every angle above 25 degrees; otherwise for
@@ -127,7 +128,8 @@ struct QualityReport {
   int crawl_generations = 0;
   // The quadtree's coarse boundary cells made the mesh (Options::
   // grade_boundary): the first run, on domains whose every ring has a
-  // slanted edge, where every band beside them fits above 25 degrees.
+  // slanted edge and with no size bound, where every band beside them fits
+  // above 25 degrees and no angle is below 25.
   bool coarse_cells = false;
 };
 

@@ -82,7 +82,8 @@ mesh options:
                       a warning for each kind; they are not in the mesh.
                       Without it such input is refused as not supported yet
       --fine-boundary the default cells near the boundary (not the coarse
-                      ones first) and the smallest cell size near a small
+                      ones first, which are tried only without -a and -s)
+                      and the smallest cell size near a small
                       feature kept along the boundary for up to 1,000 cells,
                       not 16 (more triangles, smallest angles sometimes
                       larger; the report's coarse_cells and

@@ -307,7 +307,17 @@ CentreStatus FeatureTree::point_status(const Point& p, std::uint32_t cell) {
     // of radius reach*g around it. The parent's centre is a corner of this
     // cell, within g*sqrt(2) of p, so for reach >= sqrt(2) it is in that
     // disc: take its status, which is cached (each cell's is computed once).
-    if (options_.reach * options_.reach >= 2) return centre_status(static_cast<std::uint32_t>(up));
+    // With a smaller reach (the coarse cells of nicemesh::mesh's first run,
+    // 0.75) it is in the disc where p is near enough to it, as the cell's
+    // own centre is (g / sqrt(2) away); 0.9 of the radius leaves room for
+    // the rounding of the distances. Without this the coarse run decided
+    // every centre from an ancestor's long lists: issue 3's disk at 5.9
+    // million triangles took 1.27 s of quadtree and 3.36 s of regions,
+    // against 0.26 and 0.38 with the default cells.
+    const Point q = tree.centre(tree.cells()[up].key);
+    const double dq = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
+    if (options_.reach * options_.reach >= 2 || dq <= 0.81 * radius * radius)
+      return centre_status(static_cast<std::uint32_t>(up));
     // A smaller reach: decide p itself with the parent's lists (supersets).
     c = up;
   }
