@@ -74,8 +74,9 @@ void check_size(const Mesh& m, const Options& o) {
 }
 
 // One run of the engine on the validated domain with the tooth crawl's
-// limit and the cells of `run` (coarse_cells only if `coarse`): the stages
-// of design notes section 2, timed into `result`. With `bands_above_first_bar` the general bands keep only
+// limit `tooth_generations` and, if `coarse`, the coarse boundary cells
+// (engine_stages.hpp): the stages of design notes section 2, timed into
+// `result`. With `bands_above_first_bar` the general bands keep only
 // triangulations whose every angle is above RingBandOptions::first_bar_deg
 // (25 degrees) and refuse the ring otherwise, without the program's slower
 // tiers (RingBandOptions::first_bar_only).

@@ -112,7 +112,7 @@ constexpr int kCoarseVertexBlock = 1;
 // first_bar_deg), so the coarse cells cost no angle below 25 degrees
 // that the default cells would not: their acute wedges went down to 21.28
 // degrees in the census (acute vertices off the grid, 62.5 to 70 degrees),
-// against 25.5 with the default cells.
+// against 25.61 with the default cells.
 constexpr double kCoarseMinAngle = 25.0;
 // ... and its classification gives up (a refusal, so the default cells
 // follow) after this many rounds that end in the staircase matching's

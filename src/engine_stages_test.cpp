@@ -122,6 +122,18 @@ TEST(BoundaryGrading, CoarseCellsFirstSkippedWithARectilinearRing) {
   EXPECT_EQ(last.mesh.triangles, fine.mesh.triangles);
 }
 
+// The message of the coarse run's refusal (detail::NoTriangulation) when
+// it runs alone, or "meshed".
+std::string coarse_run_refusal(const Domain& d) {
+  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
+  try {
+    detail::mesh_with_runs(d, {}, coarse_only);
+    return "meshed";
+  } catch (const detail::NoTriangulation& e) {
+    return e.what();
+  }
+}
+
 // Spiral 1014 of the long run: with the coarse cells its staircase jumps
 // across a thin arm and does not follow the ring once around. That is a
 // refusal for want of a construction (it was a plain MeshingError, which
@@ -130,13 +142,8 @@ TEST(BoundaryGrading, CoarseStaircaseThatMissesTheRingIsARefusal) {
   const testgen::general::GeneratedDomain spiral =
       testgen::general::generate_general(testgen::general::Family::spiral, 1014);
   const Domain d = spiral.domain();
-  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
-  try {
-    detail::mesh_with_runs(d, {}, coarse_only);
-    FAIL() << "the coarse run meshed spiral 1014";
-  } catch (const detail::NoTriangulation& e) {
-    EXPECT_NE(std::string(e.what()).find("does not go once around the ring"), std::string::npos) << e.what();
-  }
+  const std::string refusal = coarse_run_refusal(d);
+  EXPECT_NE(refusal.find("does not go once around the ring"), std::string::npos) << refusal;
   const Result graded = mesh(d);
   EXPECT_FALSE(graded.report.coarse_cells);
   testsupport::MeshBounds bounds = general_bounds();
@@ -149,13 +156,8 @@ TEST(BoundaryGrading, CoarseStaircaseThatMissesTheRingIsARefusal) {
 // coarse run now gives up after kCoarseStaircaseRounds of them.
 TEST(BoundaryGrading, CoarseRunGivesUpOnAStaircaseThatKeepsSplitting) {
   const Domain d = testgen::general::generate_general(testgen::general::Family::comb, 5020).domain();
-  const detail::EngineRun coarse_only[] = {{detail::kShortCrawlGenerations, true}};
-  try {
-    detail::mesh_with_runs(d, {}, coarse_only);
-    FAIL() << "the coarse run meshed comb 5020";
-  } catch (const detail::NoTriangulation& e) {
-    EXPECT_NE(std::string(e.what()).find("rounds of splits"), std::string::npos) << e.what();
-  }
+  const std::string refusal = coarse_run_refusal(d);
+  EXPECT_NE(refusal.find("rounds of splits"), std::string::npos) << refusal;
 }
 
 // The cell limit is no refusal for want of a construction: a longer crawl

@@ -73,15 +73,16 @@ struct Options {
   // cell size near a small feature follows the boundary cell by cell (the
   // classifier's tooth crawl). true: on a domain whose every ring has a
   // slanted edge and with no size bound (max_area and max_size 0), first
-  // with coarse cells near the boundary (about twice
-  // the default size) and the crawl for 16 cells; then with the default
-  // cells, for 16 cells; each where the boundary bands come from the band
-  // program's first tier with every angle above 25 degrees; otherwise for
-  // 1,000 cells (the domain meshed up to three times). Smaller meshes:
-  // median 60.8 times CGAL's triangles on the 37 CGAL-table files against
-  // 93.2 without the coarse cells and 5.8 times fewer triangles with the
-  // short crawl on poly2tri's polygon_test_02.dat. false: the default cells
-  // and 1,000 generations everywhere, the engine before session 33.
+  // with coarse cells near the boundary (about twice the default size) and
+  // the crawl for 16 cells; then with the default cells, for 16 cells; each
+  // kept where the boundary bands come from the band program's first tier
+  // with every angle above 25 degrees (and, with the coarse cells, every
+  // angle is at least 25); otherwise for 1,000 cells (the domain meshed up
+  // to three times). Smaller meshes: median 60.8 times CGAL's triangles on
+  // the 37 CGAL-table files against 93.2 without the coarse cells, and 5.8
+  // times fewer triangles with the short crawl on poly2tri's
+  // polygon_test_02.dat. false: the default cells and 1,000 generations
+  // everywhere, the engine before session 33.
   bool grade_boundary = true;
 };
 

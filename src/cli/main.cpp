@@ -83,11 +83,11 @@ mesh options:
                       Without it such input is refused as not supported yet
       --fine-boundary the default cells near the boundary (not the coarse
                       ones first, which are tried only without -a and -s)
-                      and the smallest cell size near a small
-                      feature kept along the boundary for up to 1,000 cells,
-                      not 16 (more triangles, smallest angles sometimes
-                      larger; the report's coarse_cells and
-                      crawl_generations say which run made the mesh)
+                      and the smallest cell size near a small feature kept
+                      along the boundary for up to 1,000 cells, not 16
+                      (more triangles, smallest angles sometimes larger;
+                      the report's coarse_cells and crawl_generations say
+                      which run made the mesh)
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if

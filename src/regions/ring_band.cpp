@@ -1048,8 +1048,8 @@ void RingBand::build_lower() {
   // A staircase that does not follow the ring once around (on a thin arm
   // its positions jump to the ring's other side) has no band between them:
   // a refusal for want of a construction, not a broken invariant (spiral
-  // 1014 of the long run with the coarse cells of session 34, which mesh
-  // it with the default cells).
+  // 1014 of the long run with session 34's coarse cells; the default cells
+  // mesh it).
   if (std::fabs(P[n] - P[0] - S_) > 1e-6 * S_)
     throw detail::NoTriangulation("the staircase of ring " + std::to_string(ring_) +
                                       " does not go once around the ring (near " + format_point(stair_[0].p) +
@@ -2321,9 +2321,13 @@ std::optional<BandResult> RingBand::run_tier(Tier tier, float& best,
   }
   if (failure == nullptr) return std::nullopt;
   // Name the place where the program got stuck: the last node the
-  // nearest start reached, and the staircase vertex after it.
-  solve(s.nearest_start, false);
-  const std::size_t far = last_reached_;
+  // nearest start reached, and the staircase vertex after it. With
+  // first_bar_only (a run of nicemesh::mesh before its last, whose refusal
+  // only moves the ladder on) the last bar's sweep names it: a sweep with
+  // no bar costs as much as the whole program (comb 1213 at offset 1e6 of
+  // the long run: 4.3 s of its coarse run's bands).
+  if (!opt_.first_bar_only) solve(s.nearest_start, false);
+  const std::size_t far = std::min(last_reached_, lower_.size() - 1);
   std::size_t next = far + 1;  // the staircase vertex after it
   while (next < lower_.size() - 1 && lower_[next].stair < 0) ++next;
   const Point p = lower_[std::min(next, lower_.size() - 1)].p;
