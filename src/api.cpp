@@ -142,8 +142,13 @@ Result mesh_with_runs(const Domain& domain, const Options& options, std::span<co
   StageClock clock(result.report, options.timings);
   const detail::ValidDomain vd = detail::validate(domain);
   result.report.warnings = vd.warnings;
-  const std::vector<bool> slanted = detail::Boundary(vd).slanted_rings();
-  const bool every_ring_slanted = std::all_of(slanted.begin(), slanted.end(), [](bool s) { return s; });
+  // Only a ladder with a coarse run needs to know whether every ring is
+  // slanted (the bounded and --fine-boundary ladders have none).
+  bool every_ring_slanted = false;
+  if (std::any_of(runs.begin(), runs.end(), [](const EngineRun& r) { return r.coarse_cells; })) {
+    const std::vector<bool> slanted = detail::Boundary(vd).slanted_rings();
+    every_ring_slanted = std::all_of(slanted.begin(), slanted.end(), [](bool s) { return s; });
+  }
   clock.lap("validate");
   // A refusal for want of a construction (NoTriangulation) moves on to the
   // next run; the last one's refusal is the engine's. Every run but the
