@@ -3,10 +3,11 @@
 //   validate -> quadtree (split rules, vertex blocks, size cap, balance)
 //   -> regions (interior cells, staircases, one band per ring)
 //   -> band triangulations -> assembly -> quality report and guarantees,
-// first with coarse boundary cells and a short tooth crawl, then with the
-// default cells and the short crawl (both runs' bands from the band
-// program's first tier only) and, where those runs are refused for want of
-// a construction, with the long crawl (engine_stages.hpp).
+// first with coarse boundary cells and a short tooth crawl (the vertex's
+// own cell at each input vertex, then 3 x 3 blocks), then with the default
+// cells and the short crawl (these runs' bands from the band program's
+// first tier only) and, where those runs are refused for want of a
+// construction, with the long crawl (engine_stages.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -80,8 +81,10 @@ void check_size(const Mesh& m, const Options& o) {
 // triangulations whose every angle is above RingBandOptions::first_bar_deg
 // (25 degrees) and refuse the ring otherwise, without the program's slower
 // tiers (RingBandOptions::first_bar_only).
-void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_generations, bool coarse,
+void mesh_once(const detail::ValidDomain& vd, const Options& options, const detail::EngineRun& run,
                bool bands_above_first_bar, Result& result, StageClock& clock) {
+  const int tooth_generations = run.tooth_generations;
+  const bool coarse = run.coarse_cells;
   // The engine meshes the reduced domain, without the cut triangles; the
   // wedges join it at the end, on the points its bands put on each cut.
   quadtree::RefineOptions ro;
@@ -89,7 +92,7 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
   ro.max_cells = options.max_cells;
   if (coarse) {
     ro.reach = detail::kCoarseReach;
-    ro.vertex_block = detail::kCoarseVertexBlock;
+    ro.vertex_block = run.coarse_vertex_block;
   }
   detail::EngineStages stages(vd, ro);
   stages.tree.refine();
@@ -126,6 +129,7 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, int tooth_
   }
   result.report.crawl_generations = tooth_generations;
   result.report.coarse_cells = coarse;
+  result.report.vertex_block = ro.vertex_block;
   clock.lap("quality");
 }
 
@@ -162,8 +166,9 @@ Result mesh_with_runs(const Domain& domain, const Options& options, std::span<co
     const bool last = k + 1 == runs.size();
     if (runs[k].coarse_cells && !every_ring_slanted && !last) continue;
     try {
-      mesh_once(vd, options, runs[k].tooth_generations, runs[k].coarse_cells && every_ring_slanted, !last,
-                result, clock);
+      detail::EngineRun run = runs[k];
+      run.coarse_cells = run.coarse_cells && every_ring_slanted;
+      mesh_once(vd, options, run, !last, result, clock);
       return result;
     } catch (const detail::NoTriangulation&) {
       if (last) throw;
@@ -176,9 +181,13 @@ Result mesh_with_runs(const Domain& domain, const Options& options, std::span<co
 
 Result mesh(const Domain& domain, const Options& options) {
   using detail::EngineRun;
-  static constexpr EngineRun kGraded[] = {{detail::kShortCrawlGenerations, true},
-                                          {detail::kShortCrawlGenerations, false},
-                                          {detail::kLongCrawlGenerations, false}};
+  // The coarse cells first with no vertex blocks, then with 3 x 3 ones
+  // (engine_stages.hpp, kCoarsestVertexBlock).
+  static constexpr EngineRun kGraded[] = {
+      {detail::kShortCrawlGenerations, true, detail::kCoarsestVertexBlock},
+      {detail::kShortCrawlGenerations, true, detail::kCoarseVertexBlock},
+      {detail::kShortCrawlGenerations, false},
+      {detail::kLongCrawlGenerations, false}};
   // With a size bound (max_size or max_area) the coarse run is left out:
   // the bound sets the resolution, and on issue 3's disk the coarse run is
   // refused at each of the benchmark's three bounds (ring 0's band has no

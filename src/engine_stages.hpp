@@ -82,17 +82,6 @@ class EngineStages {
   quadtree::FeatureTree tree;
 };
 
-// One run of nicemesh::mesh's ladder (mesh_with_runs).
-struct EngineRun {
-  int tooth_generations = kLongCrawlGenerations;  // at most 65,534
-  // The quadtree's coarse boundary cells (kCoarseReach, kCoarseVertexBlock)
-  // instead of RefineOptions' defaults. Only on domains whose every ring
-  // has a slanted edge: rect_band, which meshes the rectilinear rings,
-  // needs the defaults' 7 x 7 vertex blocks and split rules (with the
-  // coarse cells its staircase corners stop matching the ring's).
-  bool coarse_cells = false;
-};
-
 // The coarse cells of nicemesh::mesh's first run: a cell sees the features
 // within 0.75 of its side (RefineOptions::reach, 1.5 by default) and every
 // input vertex has a 3 x 3 block of equal cells (vertex_block 1, 3 by
@@ -106,6 +95,17 @@ struct EngineRun {
 // blocks as the only run, 10 of the 37 were refused.
 constexpr double kCoarseReach = 0.75;
 constexpr int kCoarseVertexBlock = 1;
+// ... and before that run one with no block (vertex_block 0: the vertex's
+// own cell only), kept where its bands fit above the first bar and every
+// angle is above kCoarseMinAngle, as for the 3 x 3 blocks. On the 37
+// CGAL-table files (session 35) 24 of them mesh with it, 19 with fewer
+// triangles than before and 5 with as many, none with more (up to 3.5
+// times fewer: tank.dat, which the 3 x 3 blocks refused, as they did
+// Orange_County.txt and simple-polygon_100_4b4ba391); median ratio 60.8 ->
+// 56.1, triangles 650,941 -> 602,965, the CLI's time on the 37 files 5.2 ->
+// 5.8 s (the runs refused before the 3 x 3 one). The census's worst goes
+// 25.30 -> 25.42 degrees (ring_band_census_test.cpp, kOffGridFloor).
+constexpr int kCoarsestVertexBlock = 0;
 // ... and a mesh of the coarse run is kept only if every angle is at
 // least this (at an input vertex, at least the smaller of this and its
 // input angle), the band program's first bar (RingBandOptions::
@@ -123,6 +123,19 @@ constexpr double kCoarseMinAngle = 25.0;
 // meshed among 500 domains of the 1,000-run took more than 13.
 constexpr int kCoarseStaircaseRounds = 32;
 
+// One run of nicemesh::mesh's ladder (mesh_with_runs).
+struct EngineRun {
+  int tooth_generations = kLongCrawlGenerations;  // at most 65,534
+  // The quadtree's coarse boundary cells (kCoarseReach, kCoarseVertexBlock)
+  // instead of RefineOptions' defaults. Only on domains whose every ring
+  // has a slanted edge: rect_band, which meshes the rectilinear rings,
+  // needs the defaults' 7 x 7 vertex blocks and split rules (with the
+  // coarse cells its staircase corners stop matching the ring's).
+  bool coarse_cells = false;
+  // The coarse cells' vertex blocks (RefineOptions::vertex_block).
+  int coarse_vertex_block = kCoarseVertexBlock;
+};
+
 // nicemesh::mesh with the given runs tried in turn: the first run that
 // meshes is the result; a refusal for want of a construction
 // (NoTriangulation) moves on to the next run, the last one's is thrown, and
@@ -130,9 +143,11 @@ constexpr int kCoarseStaircaseRounds = 32;
 // bands above the band program's first bar (RingBandOptions::first_bar_only).
 // A coarse run that is not the last is skipped on a domain with a
 // rectilinear ring; a last one runs there with the default cells.
-// nicemesh::mesh is {coarse, kShortCrawlGenerations}, {kShortCrawlGenerations},
-// {kLongCrawlGenerations}, without the coarse run where the options bound
-// the size (api.cpp); the tests mesh with one run alone to compare.
+// nicemesh::mesh is {coarse with kCoarsestVertexBlock, kShortCrawlGenerations},
+// {coarse with kCoarseVertexBlock, kShortCrawlGenerations},
+// {kShortCrawlGenerations}, {kLongCrawlGenerations}, without the coarse runs
+// where the options bound the size (api.cpp); the tests mesh with one run
+// alone to compare.
 Result mesh_with_runs(const Domain& domain, const Options& options, std::span<const EngineRun> runs);
 
 }  // namespace nicemesh::detail

@@ -16,6 +16,7 @@
 
 #include "gen/general_gen.hpp"
 #include "io/formats.hpp"
+#include "quadtree/refine.hpp"
 #include "regions/no_triangulation.hpp"
 #include "support/mesh_verdict.hpp"
 
@@ -44,26 +45,30 @@ TEST(BoundaryGrading, ShortCrawlMakesFewerTrianglesWhereTheBandsFit) {
   EXPECT_EQ(long_crawl.report.crawl_generations, detail::kLongCrawlGenerations);
   EXPECT_FALSE(graded.report.coarse_cells);  // no band beside the coarse cells above 25 degrees
   EXPECT_FALSE(long_crawl.report.coarse_cells);
+  EXPECT_EQ(graded.report.vertex_block, quadtree::RefineOptions{}.vertex_block);
   EXPECT_LT(3 * graded.mesh.triangles.size(), long_crawl.mesh.triangles.size());
   EXPECT_EQ(testsupport::mesh_problems(d, graded, general_bounds()), "");
   EXPECT_EQ(testsupport::mesh_problems(d, long_crawl, general_bounds()), "");
 }
 
-// Slit 7000 of the 140-run (offset by 1e6): with the short crawl the
-// engine refuses it (with the default cells an angle below 20 degrees
-// beside a crawl's end); the ladder then meshes it with the long crawl, the
-// same mesh as the long crawl alone.
+// Slit 7000 of the 140-run (offset by 1e6): with the short crawl, the
+// default cells and the coarse cells with 3 x 3 vertex blocks refuse it
+// (with the default cells an angle below 20 degrees beside a crawl's end);
+// a ladder of those runs then meshes it with the long crawl, the same mesh
+// as the long crawl alone. (nicemesh::mesh tries the coarse cells with no
+// vertex blocks first since session 35, and they mesh it.)
 TEST(BoundaryGrading, LongCrawlWhereTheShortOneLeavesNoTriangulation) {
   const testgen::general::GeneratedDomain slit = testgen::general::generate_general(
       testgen::general::Family::slit, 7000, testgen::Transform::offset_1e6);
   const Domain d = slit.domain();
-  // nicemesh::mesh's first two runs (the coarse cells, then the default
-  // ones, with the short crawl), the second one with every band tier.
   const detail::EngineRun short_runs[] = {{detail::kShortCrawlGenerations, true},
                                           {detail::kShortCrawlGenerations, false}};
+  const detail::EngineRun ladder[] = {{detail::kShortCrawlGenerations, true},
+                                      {detail::kShortCrawlGenerations, false},
+                                      {detail::kLongCrawlGenerations, false}};
   const detail::EngineRun long_only[] = {{detail::kLongCrawlGenerations, false}};
   EXPECT_THROW(detail::mesh_with_runs(d, {}, short_runs), detail::NoTriangulation);
-  const Result graded = mesh(d);
+  const Result graded = detail::mesh_with_runs(d, {}, ladder);
   const Result long_crawl = detail::mesh_with_runs(d, {}, long_only);
   EXPECT_EQ(graded.report.crawl_generations, detail::kLongCrawlGenerations);
   EXPECT_FALSE(graded.report.coarse_cells);
@@ -72,18 +77,33 @@ TEST(BoundaryGrading, LongCrawlWhereTheShortOneLeavesNoTriangulation) {
   testsupport::MeshBounds bounds = general_bounds();
   bounds.min_angle = std::min(20.0, slit.min_angle_deg) - 1e-7;  // G3 at its input vertices, less rounding
   EXPECT_EQ(testsupport::mesh_problems(d, graded, bounds), "");
+  const Result first_run = mesh(d);
+  EXPECT_TRUE(first_run.report.coarse_cells);
+  EXPECT_EQ(first_run.report.vertex_block, detail::kCoarsestVertexBlock);
+  EXPECT_EQ(first_run.report.crawl_generations, detail::kShortCrawlGenerations);
+  EXPECT_LT(first_run.mesh.triangles.size(), graded.mesh.triangles.size());
+  EXPECT_EQ(testsupport::mesh_problems(d, first_run, bounds), "");
 }
 
 // poly2tri's star.dat (tests/data/PROVENANCE.md): every ring is slanted
 // and the bands beside the coarse cells fit above 25 degrees, so the first
-// run's mesh is the result (715 triangles when measured, against 1,637
-// with the default cells and the short crawl).
+// run's mesh is the result: the coarse cells with no vertex blocks (689
+// triangles when measured, against 715 with 3 x 3 blocks and 1,637 with
+// the default cells and the short crawl).
 TEST(BoundaryGrading, CoarseCellsFirstWhereEveryRingIsSlanted) {
   const Domain d = io::read_domain(std::string(NICEMESH_SOURCE_DIR) + "/tests/data/meshes/star.dat");
   const Result graded = mesh(d);
   const detail::EngineRun default_cells[] = {{detail::kShortCrawlGenerations, false}};
   const Result fine = detail::mesh_with_runs(d, {}, default_cells);
+  const detail::EngineRun three_by_three[] = {
+      {detail::kShortCrawlGenerations, true, detail::kCoarseVertexBlock}};
+  const Result blocks = detail::mesh_with_runs(d, {}, three_by_three);
   EXPECT_TRUE(graded.report.coarse_cells);
+  EXPECT_EQ(graded.report.vertex_block, detail::kCoarsestVertexBlock);
+  EXPECT_TRUE(blocks.report.coarse_cells);
+  EXPECT_EQ(blocks.report.vertex_block, detail::kCoarseVertexBlock);
+  EXPECT_LT(graded.mesh.triangles.size(), blocks.mesh.triangles.size());
+  EXPECT_EQ(testsupport::mesh_problems(d, blocks, general_bounds()), "");
   EXPECT_EQ(graded.report.crawl_generations, detail::kShortCrawlGenerations);
   EXPECT_FALSE(fine.report.coarse_cells);
   EXPECT_LT(2 * graded.mesh.triangles.size(), fine.mesh.triangles.size());

@@ -367,6 +367,8 @@ TEST_F(CliTest, FineBoundaryRunsTheLongCrawlAndTheReportSaysSo) {
   const auto star_report = nlohmann::json::parse(read_text(dir_ / "out/star.json"));
   const auto star_fine = nlohmann::json::parse(read_text(dir_ / "out/star_fine.json"));
   EXPECT_EQ(star_report["coarse_cells"], true);
+  EXPECT_EQ(star_report["vertex_block"], 0);
+  EXPECT_EQ(star_fine["vertex_block"], 3);
   EXPECT_EQ(star_fine["coarse_cells"], false);
   EXPECT_LT(star_report["triangles"].get<std::size_t>(), star_fine["triangles"].get<std::size_t>());
   for (const char* base : {"out/star", "out/star_fine"}) {

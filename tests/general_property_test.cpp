@@ -75,7 +75,8 @@ struct Outcome {
   std::string message;  // empty when meshed
   double seconds = 0;
   bool long_crawl = false;    // meshed by the last run, the long tooth crawl (engine_stages.hpp)
-  bool coarse_cells = false;  // meshed by the first run, with coarse boundary cells
+  bool coarse_cells = false;  // meshed by a first run, with coarse boundary cells
+  bool no_blocks = false;     // ... the first one, with no vertex blocks (kCoarsestVertexBlock)
 };
 
 // Meshes one generated domain and checks every property; the failed
@@ -112,6 +113,8 @@ Outcome run_one(const GeneratedDomain& g) {
   if (out.kind != Kind::meshed) return out;
   out.long_crawl = result.report.crawl_generations != nicemesh::detail::kShortCrawlGenerations;
   out.coarse_cells = result.report.coarse_cells;
+  out.no_blocks =
+      result.report.coarse_cells && result.report.vertex_block == nicemesh::detail::kCoarsestVertexBlock;
 
   const std::string problems = nicemesh::testsupport::mesh_problems(
       domain, result, {std::min(kMinAngle, g.min_angle_deg) - kAngleSlack, kMaxAngle, false});
@@ -138,7 +141,7 @@ std::string report_failure(const GeneratedDomain& g, const Outcome& o) {
 
 struct Tally {
   std::size_t meshed = 0, refused = 0, bad = 0, generator_bugs = 0;
-  std::size_t coarse_cells = 0, long_crawl = 0;  // of the meshed
+  std::size_t coarse_cells = 0, no_blocks = 0, long_crawl = 0;  // of the meshed
   double seconds = 0;
   std::string first_refusal;
   std::vector<std::uint64_t> refused_seeds;  // the first few, to reproduce
@@ -148,25 +151,28 @@ struct Tally {
 std::string table(const std::map<std::string, Tally>& tally) {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof line, "%-16s %6s %6s %5s %7s %5s %6s %8s  %s\n", "family", "meshed", "coarse",
-                "long", "refused", "bad", "genbug", "seconds", "first refusal");
+  std::snprintf(line, sizeof line, "%-16s %6s %6s %6s %5s %7s %5s %6s %8s  %s\n", "family", "meshed",
+                "coarse", "blocks0", "long", "refused", "bad", "genbug", "seconds", "first refusal");
   s << line;
   Tally sum;
   for (const auto& [family, t] : tally) {
     std::string first = t.first_refusal.substr(0, 110);
-    std::snprintf(line, sizeof line, "%-16s %6zu %6zu %5zu %7zu %5zu %6zu %8.2f  ", family.c_str(), t.meshed,
-                  t.coarse_cells, t.long_crawl, t.refused, t.bad, t.generator_bugs, t.seconds);
+    std::snprintf(line, sizeof line, "%-16s %6zu %6zu %6zu %5zu %7zu %5zu %6zu %8.2f  ", family.c_str(),
+                  t.meshed, t.coarse_cells, t.no_blocks, t.long_crawl, t.refused, t.bad, t.generator_bugs,
+                  t.seconds);
     s << line << first << "\n";
     sum.meshed += t.meshed;
     sum.coarse_cells += t.coarse_cells;
+    sum.no_blocks += t.no_blocks;
     sum.long_crawl += t.long_crawl;
     sum.refused += t.refused;
     sum.bad += t.bad;
     sum.generator_bugs += t.generator_bugs;
     sum.seconds += t.seconds;
   }
-  std::snprintf(line, sizeof line, "%-16s %6zu %6zu %5zu %7zu %5zu %6zu %8.2f\n", "TOTAL", sum.meshed,
-                sum.coarse_cells, sum.long_crawl, sum.refused, sum.bad, sum.generator_bugs, sum.seconds);
+  std::snprintf(line, sizeof line, "%-16s %6zu %6zu %6zu %5zu %7zu %5zu %6zu %8.2f\n", "TOTAL", sum.meshed,
+                sum.coarse_cells, sum.no_blocks, sum.long_crawl, sum.refused, sum.bad, sum.generator_bugs,
+                sum.seconds);
   s << line;
   return s.str();
 }
@@ -193,6 +199,7 @@ std::map<std::string, Tally> run_cases(const std::vector<Case>& cases, bool refu
       case Kind::meshed:
         ++t.meshed;
         t.coarse_cells += o.coarse_cells ? 1 : 0;
+        t.no_blocks += o.no_blocks ? 1 : 0;
         t.long_crawl += o.long_crawl ? 1 : 0;
         break;
       case Kind::refused:

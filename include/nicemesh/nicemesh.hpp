@@ -74,15 +74,16 @@ struct Options {
   // classifier's tooth crawl). true: on a domain whose every ring has a
   // slanted edge and with no size bound (max_area and max_size 0), first
   // with coarse cells near the boundary (about twice the default size) and
-  // the crawl for 16 cells; then with the default cells, for 16 cells; each
-  // kept where the boundary bands come from the band program's first tier
-  // with every angle above 25 degrees (and, with the coarse cells, every
-  // angle is at least 25); otherwise for 1,000 cells (the domain meshed up
-  // to three times). Smaller meshes: median 60.8 times CGAL's triangles on
-  // the 37 CGAL-table files against 93.2 without the coarse cells, and 5.8
-  // times fewer triangles with the short crawl on poly2tri's
-  // polygon_test_02.dat. false: the default cells and 1,000 generations
-  // everywhere, the engine before session 33.
+  // the crawl for 16 cells, without vertex blocks and then with 3 x 3 ones;
+  // then with the default cells, for 16 cells; each kept where the boundary
+  // bands come from the band program's first tier with every angle above 25
+  // degrees (and, with the coarse cells, every angle is at least 25);
+  // otherwise for 1,000 cells (the domain meshed up to four times). Smaller
+  // meshes: median 56.1 times CGAL's triangles on the 37 CGAL-table files
+  // against 93.2 without the coarse cells, and 5.8 times fewer triangles
+  // with the short crawl on poly2tri's polygon_test_02.dat. false: the
+  // default cells and 1,000 generations everywhere, the engine before
+  // session 33.
   bool grade_boundary = true;
 };
 
@@ -132,6 +133,10 @@ struct QualityReport {
   // slanted edge and with no size bound, where every band beside them fits
   // above 25 degrees and no angle is below 25.
   bool coarse_cells = false;
+  // Half-width, in cells, of the block of equal cells around each input
+  // vertex in the run that made the mesh: 3 (7 x 7) with the default cells,
+  // 0 (the vertex's own cell) or 1 (3 x 3) with the coarse ones.
+  int vertex_block = 0;
 };
 
 struct Result {

@@ -86,8 +86,8 @@ mesh options:
                       and the smallest cell size near a small feature kept
                       along the boundary for up to 1,000 cells, not 16
                       (more triangles, smallest angles sometimes larger;
-                      the report's coarse_cells and crawl_generations say
-                      which run made the mesh)
+                      the report's coarse_cells, vertex_block and
+                      crawl_generations say which run made the mesh)
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if

@@ -21,6 +21,7 @@ void write_report_json(const std::string& path, const Result& result) {
   json["angle_histogram"] = {{"bin_width_deg", 5}, {"counts", report.angle_histogram}};
   json["crawl_generations"] = report.crawl_generations;
   json["coarse_cells"] = report.coarse_cells;
+  json["vertex_block"] = report.vertex_block;
   // A stage may be timed in several pieces: the pieces add up.
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const StageTime& stage : report.stage_seconds) {

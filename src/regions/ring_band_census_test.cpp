@@ -79,7 +79,11 @@ constexpr int kSizeChangeFloor = 182;  // of 182
 // coarse run's angles (c = 20 alone) the acute rows fell to 22.76, 25.75,
 // 21.28 and 26.00. With Options::grade_boundary off (the default cells and
 // the long crawl alone) the floors of session 26 hold (kOffGridFineFloor).
-constexpr double kOffGridFloor[7] = {25.2, 25.7, 25.3, 25.9, 26.5, 26.5, 26.1};
+// Since session 35 the coarse cells are tried first with no vertex blocks
+// (engine_stages.hpp, kCoarsestVertexBlock), again with no angle below 25:
+// 25.54, 26.57, 26.76, 25.42, 26.57, 26.57 and 25.82 (the acute 71-89 and
+// reflex 271-359 rows lower, the three other acute rows higher).
+constexpr double kOffGridFloor[7] = {25.5, 26.5, 26.7, 25.4, 26.5, 26.5, 25.8};
 constexpr double kOffGridFineFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
 
 struct Row {
