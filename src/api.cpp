@@ -112,7 +112,7 @@ void mesh_once(const detail::ValidDomain& vd, const Options& options, const deta
   bands.push_back(std::move(wedges));
   clock.lap("boundary bands");
 
-  result.mesh = detail::assemble_mesh(vd, stages.tree, cls, bands);
+  result.mesh = detail::assemble_mesh(vd, stages.tree, cls, bands, options.interior_fans);
   clock.lap("assembly");
 
   detail::compute_quality(result.mesh, result.report);

@@ -31,9 +31,9 @@ testsupport::MeshBounds general_bounds() {
 
 // poly2tri's polygon_test_02.dat (tests/data/PROVENANCE.md): the long
 // crawl takes the small size of its notch along the whole ring (20,323
-// triangles when measured), the short one stops it after 16 cells and
-// every band past its ends comes from the band program's first tier
-// (3,492 triangles).
+// triangles when measured with the interior fans, 17,029 with the
+// templates), the short one stops it after 16 cells and every band past
+// its ends comes from the band program's first tier (3,492; 3,026).
 TEST(BoundaryGrading, ShortCrawlMakesFewerTrianglesWhereTheBandsFit) {
   const Domain d =
       io::read_domain(std::string(NICEMESH_SOURCE_DIR) + "/tests/data/meshes/polygon_test_02.dat");
@@ -88,8 +88,9 @@ TEST(BoundaryGrading, LongCrawlWhereTheShortOneLeavesNoTriangulation) {
 // poly2tri's star.dat (tests/data/PROVENANCE.md): every ring is slanted
 // and the bands beside the coarse cells fit above 25 degrees, so the first
 // run's mesh is the result: the coarse cells with no vertex blocks (689
-// triangles when measured, against 715 with 3 x 3 blocks and 1,637 with
-// the default cells and the short crawl).
+// triangles when measured with the interior fans, against 715 with 3 x 3
+// blocks and 1,637 with the default cells and the short crawl; 621 with
+// the interior templates).
 TEST(BoundaryGrading, CoarseCellsFirstWhereEveryRingIsSlanted) {
   const Domain d = io::read_domain(std::string(NICEMESH_SOURCE_DIR) + "/tests/data/meshes/star.dat");
   const Result graded = mesh(d);

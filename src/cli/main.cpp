@@ -88,6 +88,10 @@ mesh options:
                       (more triangles, smallest angles sometimes larger;
                       the report's coarse_cells, vertex_block and
                       crawl_generations say which run made the mesh)
+      --interior-fans interior cells with hanging side midpoints fanned from
+                      their centre (every interior angle 45 or 90 degrees,
+                      two more triangles per such cell) instead of the
+                      fewest triangles with every angle >= 26.57 degrees
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if
@@ -223,6 +227,8 @@ MeshArgs parse_mesh_args(const std::vector<std::string>& args) {
       parsed.read.boundary_only = true;
     } else if (name == "--fine-boundary" && !inline_value) {
       parsed.options.grade_boundary = false;
+    } else if (name == "--interior-fans" && !inline_value) {
+      parsed.options.interior_fans = true;
     } else {
       throw UsageError("unknown option '" + args[i] + "'");
     }

@@ -1,9 +1,10 @@
 #include "mesh/assemble.hpp"
 
-#include "geometry/point_key.hpp"
-
 #include <bit>
 #include <cstdint>
+
+#include "geometry/point_key.hpp"
+#include "regions/interior_cell.hpp"
 
 namespace nicemesh::detail {
 
@@ -125,7 +126,8 @@ class VertexIndex {
 }  // namespace
 
 Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
-                   const regions::Classification& cls, const std::vector<regions::BandResult>& bands) {
+                   const regions::Classification& cls, const std::vector<regions::BandResult>& bands,
+                   bool interior_fans) {
   const quadtree::Quadtree& qt = tree.quadtree();
   const auto& b = tree.boundary();
 
@@ -157,12 +159,11 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     for (const auto& [cell, side] : band.used_midpoints) mids[cell] |= static_cast<std::uint8_t>(1u << side);
 
   // Exact sizes, so that the arrays are allocated once.
-  std::size_t num_triangles = 0, band_vertices = 0, num_boundary_edges = 0, fan_vertices = 0;
+  std::size_t num_triangles = 0, band_vertices = 0, num_boundary_edges = 0, midpoint_vertices = 0;
   for (std::uint32_t c : cls.leaves) {
     if (!cls.interior[c]) continue;
-    const auto m = static_cast<std::size_t>(std::popcount(mids[c]));
-    num_triangles += mids[c] == 0 ? 2 : 4 + m;
-    fan_vertices += mids[c] == 0 ? 0 : 1 + m;
+    num_triangles += regions::interior_cell_triangles(mids[c], interior_fans).size();
+    midpoint_vertices += static_cast<std::size_t>(std::popcount(mids[c])) + (interior_fans && mids[c] != 0);
   }
   for (const auto& band : bands) {
     num_triangles += band.triangles.size();
@@ -175,7 +176,7 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
   mesh.vertices.reserve(domain.points.size() + interior + interior / 8 + band_vertices);
   mesh.triangles.reserve(num_triangles);
   mesh.boundary_edges.reserve(num_boundary_edges);
-  VertexIndex vi(mesh, qt, domain.points.size() + band_vertices + fan_vertices);
+  VertexIndex vi(mesh, qt, domain.points.size() + band_vertices + midpoint_vertices);
   for (const Point& p : domain.points) vi.get(p);
   mesh.num_input_vertices = static_cast<std::uint32_t>(domain.points.size());
 
@@ -190,32 +191,29 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     corner[1] = vi.get_corner_of(c, CellKey{k.i + 1, k.j, l}, qt.corner(k, 1));
     corner[2] = vi.get_corner_of(c, CellKey{k.i + 1, k.j + 1, l}, qt.corner(k, 2));
     corner[3] = vi.get_corner_of(c, CellKey{k.i, k.j + 1, l}, qt.corner(k, 3));
-    if (mids[c] == 0) {
-      // Two right isosceles triangles: the fewest for a square.
-      mesh.triangles.push_back({corner[0], corner[1], corner[2]});
-      mesh.triangles.push_back({corner[0], corner[2], corner[3]});
-      continue;
-    }
-    // Fan from the centre: 45-45-90 triangles with a right angle at each
-    // midpoint, or at the centre where a side has no midpoint.
-    const std::uint32_t centre = vi.get_other(qt.centre(k));  // inside c, which owns it
+    // The cell's template (regions/interior_cell.hpp) on its corners and
+    // the midpoints of the sides that have one.
+    std::uint32_t point[9] = {corner[0], corner[1], corner[2], corner[3], 0, 0, 0, 0, 0};
+    if (interior_fans && mids[c] != 0) point[regions::kCentre] = vi.get_other(qt.centre(k));  // inside c
     for (int s = 0; s < 4; ++s) {
-      const std::uint32_t a = corner[s], e = corner[(s + 1) % 4];
-      if (mids[c] & (1u << s)) {
-        const Point mp = qt.side_midpoint(k, s);
-        std::uint32_t m = 0;
-        switch (s) {
-          case quadtree::kBottom:
-          case quadtree::kLeft: m = vi.get_other(mp); break;  // on c's own side, c owns it
-          case quadtree::kRight: m = vi.get_corner_of(c, CellKey{2 * k.i + 2, 2 * k.j + 1, l + 1}, mp); break;
-          default: m = vi.get_corner_of(c, CellKey{2 * k.i + 1, 2 * k.j + 2, l + 1}, mp); break;
-        }
-        mesh.triangles.push_back({centre, a, m});
-        mesh.triangles.push_back({centre, m, e});
-      } else {
-        mesh.triangles.push_back({centre, a, e});
+      if ((mids[c] & (1u << s)) == 0) continue;
+      const Point mp = qt.side_midpoint(k, s);
+      std::uint32_t& m = point[regions::kSideMidpoint + s];
+      switch (s) {
+        case quadtree::kBottom:
+        case quadtree::kLeft:
+          m = vi.get_other(mp);
+          break;  // on c's own side, c owns it
+        case quadtree::kRight:
+          m = vi.get_corner_of(c, CellKey{2 * k.i + 2, 2 * k.j + 1, l + 1}, mp);
+          break;
+        default:
+          m = vi.get_corner_of(c, CellKey{2 * k.i + 1, 2 * k.j + 2, l + 1}, mp);
+          break;
       }
     }
+    for (const auto& t : regions::interior_cell_triangles(mids[c], interior_fans))
+      mesh.triangles.push_back({point[t[0]], point[t[1]], point[t[2]]});
   }
   for (const auto& band : bands) {
     for (const auto& t : band.triangles) mesh.triangles.push_back({vi.get(t[0]), vi.get(t[1]), vi.get(t[2])});

@@ -11,7 +11,10 @@
 
 namespace nicemesh::detail {
 
+// Interior cells by regions::interior_cell_triangles (their centre fans with
+// `interior_fans`, Options::interior_fans).
 Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
-                   const regions::Classification& cls, const std::vector<regions::BandResult>& bands);
+                   const regions::Classification& cls, const std::vector<regions::BandResult>& bands,
+                   bool interior_fans = false);
 
 }  // namespace nicemesh::detail

@@ -82,16 +82,26 @@ constexpr int kSizeChangeFloor = 182;  // of 182
 // Since session 35 the coarse cells are tried first with no vertex blocks
 // (engine_stages.hpp, kCoarsestVertexBlock), again with no angle below 25:
 // 25.54, 26.57, 26.76, 25.42, 26.57, 26.57 and 25.82 (the acute 71-89 and
-// reflex 271-359 rows lower, the three other acute rows higher).
-constexpr double kOffGridFloor[7] = {25.5, 26.5, 26.7, 25.4, 26.5, 26.5, 25.8};
-constexpr double kOffGridFineFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.9, 26.5};
+// reflex 271-359 rows lower, the three other acute rows higher). And since
+// session 35 the interior cells with a side midpoint have triangles of
+// atan(1/2) = 26.57 degrees (interior_cell.hpp), so no row is above that:
+// 26.76 -> 26.57, and with the fine boundary 26.93 -> 26.57.
+constexpr double kOffGridFloor[7] = {25.5, 26.5, 26.5, 25.4, 26.5, 26.5, 25.8};
+constexpr double kOffGridFineFloor[7] = {23.8, 24.9, 25.5, 26.9, 22.9, 26.5, 26.5};
 
 struct Row {
   std::string name;
   int cases = 0, meshed = 0, refused = 0, bad = 0;
   double worst_steiner = 180, worst_excess = 0;  // excess over 90 degrees (checker)
+  // The same with Options::interior_fans: the interior's angles are then 45
+  // or 90, so this is the boundary constructions' worst (the default mesh's
+  // interior templates have angles of atan(1/2) = 26.57, which hide a
+  // band's better worst).
+  double worst_steiner_fans = 180;
   std::string first_refusal;
 };
+
+const double kAtanHalfDeg = std::atan(0.5) * 180.0 / kPi;
 
 // Meshes one configuration and files the outcome in `row`; a bad mesh adds
 // a test failure.
@@ -118,6 +128,19 @@ void run_case(Row& row, const std::string& name, const std::vector<std::vector<P
   ++row.meshed;
   row.worst_steiner = std::min(row.worst_steiner, result.report.min_steiner_angle_deg);
   row.worst_excess = std::max(row.worst_excess, check.max_angle_excess_deg);
+  // The fans' mesh has the same bands: its smallest Steiner angle is the
+  // bands' (or 45), and the templates' is that or atan(1/2), whichever is
+  // smaller where a cell has a midpoint.
+  Options fans = options;
+  fans.interior_fans = true;
+  const Result fanned = mesh(domain, fans);
+  const std::string fan_problems = testsupport::mesh_problems(
+      domain, fanned, {std::min(kMinAngle, input_angle) - 1e-9, 90.0 + 2e-7, false});
+  if (!fan_problems.empty()) ADD_FAILURE() << name << ": bad mesh with interior fans: " << fan_problems;
+  const double a = result.report.min_steiner_angle_deg, f = fanned.report.min_steiner_angle_deg;
+  EXPECT_TRUE(a <= f + 1e-9 && a >= std::min(f, kAtanHalfDeg) - 1e-9)
+      << name << ": " << a << " with the templates, " << f << " with the fans";
+  row.worst_steiner_fans = std::min(row.worst_steiner_fans, f);
 }
 
 // Trapezoid (0, 0), (8, 0), (8, h0 + 8 tan theta), (0, h0).
@@ -130,17 +153,18 @@ using testsupport::vertex_case;
 
 void print_table(const std::vector<Row>& rows) {
   std::printf(
-      "\n| configuration | cases | meshed | refused | smallest Steiner angle | largest excess over 90 | "
-      "first refusal |\n"
-      "|---|---|---|---|---|---|---|\n");
+      "\n| configuration | cases | meshed | refused | smallest Steiner angle | with interior fans | "
+      "largest excess over 90 | first refusal |\n"
+      "|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
-    char steiner[32] = "-", largest[32] = "-";
+    char steiner[32] = "-", fans[32] = "-", largest[32] = "-";
     if (r.meshed > 0) {
       std::snprintf(steiner, sizeof steiner, "%.2f", r.worst_steiner);
+      std::snprintf(fans, sizeof fans, "%.2f", r.worst_steiner_fans);
       std::snprintf(largest, sizeof largest, "%.1e", r.worst_excess);
     }
-    std::printf("| %s | %d | %d | %d | %s | %s | %.90s |\n", r.name.c_str(), r.cases, r.meshed, r.refused,
-                steiner, largest, r.first_refusal.c_str());
+    std::printf("| %s | %d | %d | %d | %s | %s | %s | %.90s |\n", r.name.c_str(), r.cases, r.meshed,
+                r.refused, steiner, fans, largest, r.first_refusal.c_str());
   }
 }
 
