@@ -80,7 +80,7 @@ struct Options {
   // degrees (and, with the coarse cells, every angle is at least 25);
   // otherwise for 1,000 cells (the domain meshed up to four times). Smaller
   // meshes: median 56.1 times CGAL's triangles on the 37 CGAL-table files
-  // (with interior_fans; 48.8 without) against 93.2 without the coarse
+  // (with interior_fans; 46.8 without) against 93.2 without the coarse
   // cells, and 5.8 times fewer triangles with the short crawl on poly2tri's
   // polygon_test_02.dat. false: the default cells and 1,000 generations
   // everywhere, the engine before session 33.
@@ -89,9 +89,10 @@ struct Options {
   // (4 + m triangles for m midpoints, every angle 45 or 90 degrees), as
   // before session 35. false: the fewest triangles with every angle at
   // least atan(1/2) = 26.57 degrees (2 + m; regions/interior_cell.hpp), the
-  // smallest angle most boundary bands have anyway: on the 37 CGAL-table
-  // files 519,915 triangles instead of 602,965 (14 % fewer), median ratio
-  // to CGAL's 48.8 instead of 56.1.
+  // smallest angle most boundary bands have anyway, and six triangles for
+  // a block of four sibling cells without midpoints instead of eight: on
+  // the 37 CGAL-table files 490,561 triangles instead of 602,965 (19 %
+  // fewer), median ratio to CGAL's 46.8 instead of 56.1.
   bool interior_fans = false;
 };
 

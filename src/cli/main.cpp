@@ -90,8 +90,9 @@ mesh options:
                       crawl_generations say which run made the mesh)
       --interior-fans interior cells with hanging side midpoints fanned from
                       their centre (every interior angle 45 or 90 degrees,
-                      two more triangles per such cell) instead of the
-                      fewest triangles with every angle >= 26.57 degrees
+                      two more triangles per such cell, blocks of four
+                      cells not joined) instead of the fewest triangles
+                      with every angle >= 26.57 degrees
   -q, --quiet         no summary line (warnings are still printed)
 
 check DOMAIN BASE reads DOMAIN and the mesh BASE.node/BASE.ele (BASE.poly if

@@ -158,10 +158,44 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
   for (const auto& band : bands)
     for (const auto& [cell, side] : band.used_midpoints) mids[cell] |= static_cast<std::uint8_t>(1u << side);
 
+  // Blocks of four interior sibling leaves none of which has a side
+  // midpoint: the block is one square whose four side midpoints are the
+  // children's corners on its sides, so the template of four midpoints
+  // (six triangles, 45 and 90 degrees) covers it with exactly the points
+  // the neighbours see, instead of the children's eight triangles; only
+  // the block's centre goes (no other cell has it). Not with the fans,
+  // which keep the meshes of before session 35. (A block of such blocks
+  // would have its points at quarters of its sides, which no template
+  // takes.)
+  std::vector<std::uint8_t> merged;
+  if (!interior_fans) {
+    merged.assign(cells.size(), 0);
+    for (std::uint32_t n = 0; n < cells.size(); ++n) {
+      if (cells[n].leaf) continue;
+      bool block = true;
+      for (int q = 0; q < 4 && block; ++q) {
+        const std::uint32_t ch = qt.child(n, q);
+        block = cells[ch].leaf && ch < cls.interior.size() && cls.interior[ch] && mids[ch] == 0;
+      }
+      merged[n] = block ? 1 : 0;
+    }
+  }
+  // The block whose template covers leaf c, or -1.
+  const auto block_of = [&](std::uint32_t c) -> std::int64_t {
+    if (merged.empty()) return -1;
+    const std::int64_t up = qt.parent(c);
+    return up >= 0 && merged[static_cast<std::size_t>(up)] != 0 ? up : -1;
+  };
+
   // Exact sizes, so that the arrays are allocated once.
   std::size_t num_triangles = 0, band_vertices = 0, num_boundary_edges = 0, midpoint_vertices = 0;
   for (std::uint32_t c : cls.leaves) {
     if (!cls.interior[c]) continue;
+    if (const std::int64_t b = block_of(c); b >= 0) {
+      if (c == qt.child(static_cast<std::uint32_t>(b), 0))
+        num_triangles += regions::interior_cell_triangles(15).size();
+      continue;
+    }
     num_triangles += regions::interior_cell_triangles(mids[c], interior_fans).size();
     midpoint_vertices += static_cast<std::size_t>(std::popcount(mids[c])) + (interior_fans && mids[c] != 0);
   }
@@ -180,17 +214,45 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
   for (const Point& p : domain.points) vi.get(p);
   mesh.num_input_vertices = static_cast<std::uint32_t>(domain.points.size());
 
-  for (std::uint32_t c : cls.leaves) {
-    if (!cls.interior[c]) continue;
+  // Corners of a leaf: its own lower-left one, the others are the
+  // lower-left corners of the cells of its size to the right, above right,
+  // above.
+  const auto leaf_corner = [&](std::uint32_t c, int q) {
     const CellKey k = cells[c].key;
     const std::uint32_t l = k.level;
-    // Corners: c's own lower-left one, the others are the lower-left
-    // corners of the cells of c's size to the right, above right, above.
-    std::uint32_t corner[4];
-    corner[0] = vi.get_owned(c, qt.corner(k, 0));
-    corner[1] = vi.get_corner_of(c, CellKey{k.i + 1, k.j, l}, qt.corner(k, 1));
-    corner[2] = vi.get_corner_of(c, CellKey{k.i + 1, k.j + 1, l}, qt.corner(k, 2));
-    corner[3] = vi.get_corner_of(c, CellKey{k.i, k.j + 1, l}, qt.corner(k, 3));
+    switch (q) {
+      case 0:
+        return vi.get_owned(c, qt.corner(k, 0));
+      case 1:
+        return vi.get_corner_of(c, CellKey{k.i + 1, k.j, l}, qt.corner(k, 1));
+      case 2:
+        return vi.get_corner_of(c, CellKey{k.i + 1, k.j + 1, l}, qt.corner(k, 2));
+      default:
+        return vi.get_corner_of(c, CellKey{k.i, k.j + 1, l}, qt.corner(k, 3));
+    }
+  };
+  for (std::uint32_t c : cls.leaves) {
+    if (!cls.interior[c]) continue;
+    if (const std::int64_t b = block_of(c); b >= 0) {
+      if (c != qt.child(static_cast<std::uint32_t>(b), 0)) continue;
+      // Child q (counter-clockwise from the lower left, as the corners)
+      // has the block's corner q at its corner q, and the midpoint of the
+      // block's side q at its corner q + 1.
+      // (Not the centre, which no triangle has now.)
+      std::uint32_t point[8];
+      for (int q = 0; q < 4; ++q) {
+        const std::uint32_t child = qt.child(static_cast<std::uint32_t>(b), q);
+        point[q] = leaf_corner(child, q);
+        point[regions::kSideMidpoint + q] = leaf_corner(child, (q + 1) % 4);
+      }
+      for (const auto& t : regions::interior_cell_triangles(15))
+        mesh.triangles.push_back({point[t[0]], point[t[1]], point[t[2]]});
+      continue;
+    }
+    const CellKey k = cells[c].key;
+    const std::uint32_t l = k.level;
+    const std::uint32_t corner[4] = {leaf_corner(c, 0), leaf_corner(c, 1), leaf_corner(c, 2),
+                                     leaf_corner(c, 3)};
     // The cell's template (regions/interior_cell.hpp) on its corners and
     // the midpoints of the sides that have one.
     std::uint32_t point[9] = {corner[0], corner[1], corner[2], corner[3], 0, 0, 0, 0, 0};

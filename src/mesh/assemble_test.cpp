@@ -1,8 +1,9 @@
 // Assembly with the interior cell templates (regions/interior_cell.hpp) and
 // with the centre fans (Options::interior_fans): the same cells and bands,
 // so the fans' mesh has the templates' vertices plus one centre for each
-// cell with a side midpoint, and two more triangles for each; both meshes
-// pass the exact checker.
+// cell with a side midpoint and for each block of four cells that the
+// templates join, and two more triangles for each; both meshes pass the
+// exact checker.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,6 +55,15 @@ TEST(InteriorCells, TemplatesAgainstCentreFans) {
   Options bounded;
   bounded.max_size = 0.7;
   expect_fans_add_centres_only(holes, "square with a hole, max_size 0.7", bounded);
+  // A uniform interior (a square under a size bound): no cell has a
+  // midpoint, so the fans and the templates differ only by the blocks of
+  // four cells, six triangles each instead of eight.
+  expect_fans_add_centres_only(Domain::from_rings({{{0, 0}, {10, 0}, {10, 10}, {0, 10}}}),
+                               "square, max_size 0.5", [] {
+                                 Options o;
+                                 o.max_size = 0.5;
+                                 return o;
+                               }());
 }
 
 }  // namespace

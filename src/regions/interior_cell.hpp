@@ -22,6 +22,11 @@
 //     half's two corner triangles and the right isosceles triangle between
 //     its three midpoints;
 //   four: the four corner triangles and the inner square cut in two.
+//
+// The assembly (mesh/assemble.cpp) also gives the four-midpoint template to
+// a block of four sibling interior leaves none of which has a midpoint: the
+// block's side midpoints are the children's corners, so its six triangles
+// replace their eight on the same points.
 #pragma once
 
 #include <array>
