@@ -193,7 +193,7 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     if (!cls.interior[c]) continue;
     if (const std::int64_t b = block_of(c); b >= 0) {
       if (c == qt.child(static_cast<std::uint32_t>(b), 0))
-        num_triangles += regions::interior_cell_triangles(15).size();
+        num_triangles += regions::interior_cell_triangles(regions::kEveryMidpoint).size();
       continue;
     }
     num_triangles += regions::interior_cell_triangles(mids[c], interior_fans).size();
@@ -245,7 +245,7 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
         point[q] = leaf_corner(child, q);
         point[regions::kSideMidpoint + q] = leaf_corner(child, (q + 1) % 4);
       }
-      for (const auto& t : regions::interior_cell_triangles(15))
+      for (const auto& t : regions::interior_cell_triangles(regions::kEveryMidpoint))
         mesh.triangles.push_back({point[t[0]], point[t[1]], point[t[2]]});
       continue;
     }

@@ -314,10 +314,10 @@ CentreStatus FeatureTree::point_status(const Point& p, std::uint32_t cell) {
     // every centre from an ancestor's long lists: issue 3's disk at 5.9
     // million triangles took 1.27 s of quadtree and 3.36 s of regions,
     // against 0.26 and 0.38 with the default cells.
+    if (options_.reach * options_.reach >= 2) return centre_status(static_cast<std::uint32_t>(up));
     const Point q = tree.centre(tree.cells()[up].key);
     const double dq = (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
-    if (options_.reach * options_.reach >= 2 || dq <= 0.81 * radius * radius)
-      return centre_status(static_cast<std::uint32_t>(up));
+    if (dq <= 0.81 * radius * radius) return centre_status(static_cast<std::uint32_t>(up));
     // A smaller reach: decide p itself with the parent's lists (supersets).
     c = up;
   }

@@ -41,6 +41,8 @@ namespace nicemesh::regions {
 // corner s + 1), and the centre (used by the fans only).
 constexpr int kSideMidpoint = 4;
 constexpr int kCentre = 8;
+// The midpoint set of all four sides (the blocks of the assembly).
+constexpr unsigned kEveryMidpoint = 0b1111;
 
 // The triangles (counter-clockwise, local point numbers) of a cell whose
 // side s has its midpoint where bit s of `midpoints` is set (0 to 15): the

@@ -3,7 +3,8 @@
 // are counter-clockwise, non-obtuse and tile the cell (areas add up, every
 // piece of a side is covered once, every inner edge twice), every corner and
 // present midpoint is used and no absent one, and the smallest angle is
-// atan(1/2) or more (45 degrees for the centre fans).
+// atan(1/2) or more (45 degrees for the centre fans); and the exact checker
+// (nicemesh::check) passes each of them as a mesh of the cell.
 #include "regions/interior_cell.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <bit>
 #include <cmath>
 #include <map>
+#include <nicemesh/nicemesh.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -59,6 +61,21 @@ double smallest_angle_of_tiling(unsigned mids, bool fan) {
     }
   }
   EXPECT_EQ(twice_area, 8);  // the cell's area, 4
+  // And the project's exact checker on the cell as a domain (the points
+  // the template uses, in local order).
+  Mesh mesh;
+  std::uint32_t index[9] = {};
+  for (std::uint8_t q = 0; q < 9; ++q) {
+    bool uses = false;
+    for (const auto& t : triangles) uses = uses || t[0] == q || t[1] == q || t[2] == q;
+    if (!uses) continue;
+    index[q] = static_cast<std::uint32_t>(mesh.vertices.size());
+    mesh.vertices.push_back({static_cast<double>(kPoint[q].x), static_cast<double>(kPoint[q].y)});
+  }
+  for (const auto& t : triangles) mesh.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  const CheckReport check = nicemesh::check(Domain::from_rings({{{0, 0}, {2, 0}, {2, 2}, {0, 2}}}), mesh);
+  EXPECT_TRUE(check.ok()) << (check.problems.empty() ? "" : check.problems.front());
+  EXPECT_EQ(check.angles_over_90, 0u);
   EXPECT_EQ(used[kCentre], fan && mids != 0);
   const auto count = [&](int from, int to) {
     const auto it = edges.find({from, to});
