@@ -751,7 +751,9 @@ void RingBand::add_ring_points(std::size_t k, double theta) {
   const double din = std::atan2(u.y - a.y, u.x - a.x);
   std::vector<double> phis, radii;
   const int k0 = std::max(2, static_cast<int>(std::ceil(theta / 90.0)));
-  const int k1 = std::max(k0 + 2, static_cast<int>(std::ceil(theta / 40.0)));
+  const int k1 = lean_ && lean_vertex(theta) && opt_.lean_fewest_divisions
+                     ? k0 + 2
+                     : std::max(k0 + 2, static_cast<int>(std::ceil(theta / 40.0)));
   for (int div = k0; div <= k1; ++div)
     for (int j = 1; j < div; ++j) phis.push_back(theta * j / div);
   // The dense tier's rays (RingBandOptions::dense_fan_step_deg), as far from

@@ -110,6 +110,19 @@ struct RingBandOptions {
   // 1.4 s; without the full program behind it, two of the long run's
   // 10,003 domains had no band above 20 degrees (ring_band.cpp, run).
   double lean_fans_within_deg = 30.0;
+  // ... and at those vertices the lean tier splits the angle into the
+  // fewest parts of add_ring_points' range only, k0 to k0 + 2 (k0 =
+  // max(2, ceil(theta / 90))), not up to ceil(theta / 40): no fifths of a
+  // vertex between 160 and 180 degrees, no sixths above 200. On issue 3's
+  // disk the outer ring's 4,000 vertices of 179.9 degrees then have 35
+  // ring points each in the lean tier, not 41, and its band takes about
+  // 0.5 s instead of 0.65 (the same smallest angle, 26.57 degrees). On
+  // the 37 CGAL-table files every file meshes in the same run of the
+  // ladder (490,561 -> 490,444 triangles). Dropping the quarters too, or
+  // the ring points at the staircase vertices' distances, made runs of
+  // the ladder fail there (lakes.msh, nazca_monkey.dat: 1.9 times the
+  // triangles or the long crawl). Off only to measure it.
+  bool lean_fewest_divisions = true;
   // Dense fans last: where the full program's best band has an angle
   // below this many degrees (G3's c, detail::kMinAngleGuarantee), or it has
   // none, the program runs once more with rays every dense_fan_step_deg
