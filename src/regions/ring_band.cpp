@@ -497,8 +497,20 @@ class RingBand {
 
   std::vector<StairVertex> stair_;  // rotated so that stair_[0] is the start
   util::HugePageVector<LowerNode> lower_;
-  util::HugePageVector<std::vector<LowerMove>> lower_moves_;
-  // The lower moves into each node, as (node, index in lower_moves_):
+  // The lower moves out of each node, node k's at
+  // lower_moves_[move_begin_[k] .. move_begin_[k + 1]) (moves_from). While
+  // build_lower makes them, they are pending_moves_ (slot, move), in the
+  // order made; compact_nodes sorts them by node, keeping that order
+  // among the moves of a node (the index of a move is part of its back
+  // pointer).
+  util::HugePageVector<LowerMove> lower_moves_;
+  util::HugePageVector<std::uint32_t> move_begin_;
+  std::vector<std::pair<std::uint32_t, LowerMove>> pending_moves_;
+  void add_move(std::uint32_t from, const LowerMove& mv) { pending_moves_.emplace_back(from, mv); }
+  std::span<const LowerMove> moves_from(std::size_t k) const {
+    return {lower_moves_.data() + move_begin_[k], move_begin_[k + 1] - move_begin_[k]};
+  }
+  // The lower moves into each node, as (node, index in moves_from):
   // node k's are incoming_[incoming_begin_[k] .. incoming_begin_[k + 1]).
   std::vector<std::pair<std::uint32_t, std::uint16_t>> incoming_;
   util::HugePageVector<std::uint32_t> incoming_begin_;
@@ -1062,20 +1074,20 @@ void RingBand::build_lower() {
   lower_.assign(kSlots * n + 1, LowerNode{});
   for (std::size_t i = 0; i <= n; ++i)
     lower_[kSlots * i] = LowerNode{stair_[i].p, P[i], stair_[i].g, static_cast<std::int32_t>(i)};
-  lower_moves_.assign(kSlots * n + 1, {});
+  pending_moves_.clear();
+  pending_moves_.reserve(4 * n);
   fixed_.clear();
   std::vector<std::uint8_t> has_node(kSlots * n + 1, 0);
   for (std::size_t i = 0; i <= n; ++i) has_node[kSlots * i] = 1;
   auto node = [](std::size_t i) { return static_cast<std::uint32_t>(kSlots * i); };
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t k = node(i);
-    auto& mv = lower_moves_[k];
     // Effective sides from i: to i+1, or to i+2 over an optional midpoint.
     std::vector<std::size_t> nexts{i + 1};
     if (i + 2 <= n && stair_[i + 1].optional) nexts.push_back(i + 2);
     bool tent_done[kTentScales] = {};
     for (std::size_t j : nexts) {
-      mv.push_back(side_move(node(j)));
+      add_move(k, side_move(node(j)));
       if (stair_[j].optional || j >= n) continue;
       std::vector<std::size_t> thirds{j + 1};
       if (j + 2 <= n && stair_[j + 1].optional) thirds.push_back(j + 2);
@@ -1113,23 +1125,23 @@ void RingBand::build_lower() {
           lower_[t1] = LowerNode{p1, P[i] + (P[j] - P[i]) * (1 - 0.25 * f), stair_[i].g, -1};
           lower_[t2] = LowerNode{p2, P[j] + (P[l] - P[j]) * 0.25 * f, stair_[i].g, -1};
           has_node[t1] = has_node[t2] = 1;
-          mv.push_back(
-              fixing_move(t1, sc, {{a, p1, c}, {c, p1, p2}, {c, p2, d}}, static_cast<std::int32_t>(j)));
-          lower_moves_[t1].push_back(side_move(t2));
-          lower_moves_[t2].push_back(side_move(node(l)));
+          add_move(k,
+                   fixing_move(t1, sc, {{a, p1, c}, {c, p1, p2}, {c, p2, d}}, static_cast<std::int32_t>(j)));
+          add_move(t1, side_move(t2));
+          add_move(t2, side_move(node(l)));
         }
         if (turn >= 0) continue;  // not a notch facing the band
         const float s = triangle_score(a, d, c);
         if (s < 0) continue;
-        mv.push_back(fixing_move(node(l), s, {{a, d, c}}, static_cast<std::int32_t>(j)));
+        add_move(k, fixing_move(node(l), s, {{a, d, c}}, static_cast<std::int32_t>(j)));
         if (j == i + 1 && l == i + 2) {
           const Point mpt = midpoint(a, d);
           const float s1 = std::min(triangle_score(a, mpt, c), triangle_score(mpt, d, c));
           if (s1 < 0 || !(mpt.x == (a.x + d.x) / 2)) continue;
           lower_[k + 1] = LowerNode{mpt, (P[i] + P[l]) / 2, stair_[i].g, -1};
           has_node[k + 1] = 1;
-          mv.push_back(fixing_move(k + 1, s1, {{a, mpt, c}, {mpt, d, c}}, static_cast<std::int32_t>(j)));
-          lower_moves_[k + 1].push_back(side_move(node(l)));
+          add_move(k, fixing_move(k + 1, s1, {{a, mpt, c}, {mpt, d, c}}, static_cast<std::int32_t>(j)));
+          add_move(k + 1, side_move(node(l)));
         }
       }
     }
@@ -1144,14 +1156,13 @@ void RingBand::build_lower() {
   // The moves into each node, in the order of (node, index) as before
   // (a counting sort by target).
   incoming_begin_.assign(lower_.size() + 1, 0);
-  for (std::size_t k = 0; k < lower_.size(); ++k)
-    for (const LowerMove& mv : lower_moves_[k]) ++incoming_begin_[mv.to + 1];
+  for (const LowerMove& mv : lower_moves_) ++incoming_begin_[mv.to + 1];
   for (std::size_t k = 0; k < lower_.size(); ++k) incoming_begin_[k + 1] += incoming_begin_[k];
   incoming_.assign(incoming_begin_.back(), {});
   std::vector<std::uint32_t> filled(lower_.size(), 0);
   for (std::size_t k = 0; k < lower_.size(); ++k)
-    for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
-      LowerMove& mv = lower_moves_[k][mi];
+    for (std::size_t mi = 0; mi < move_begin_[k + 1] - move_begin_[k]; ++mi) {
+      LowerMove& mv = lower_moves_[move_begin_[k] + mi];
       const std::uint32_t i = filled[mv.to]++;
       if (i >= static_cast<std::uint32_t>(std::numeric_limits<std::int16_t>::max()) ||
           mi > std::numeric_limits<std::uint16_t>::max())
@@ -1175,25 +1186,29 @@ void RingBand::compact_nodes(const std::vector<std::uint8_t>& has_node) {
   for (std::size_t k = 0; k < lower_.size(); ++k)
     if (has_node[k]) id[k] = count++;
   util::HugePageVector<LowerNode> nodes(count);
-  util::HugePageVector<std::vector<LowerMove>> moves(count);
-  for (std::size_t k = 0; k < lower_.size(); ++k) {
-    if (!has_node[k]) {
-      if (!lower_moves_[k].empty())
-        throw MeshingError("internal: a lower move of the band leaves an empty slot", lower_[k].p);
-      continue;
-    }
-    for (LowerMove& mv : lower_moves_[k]) {
-      if (!has_node[mv.to])
-        throw MeshingError("internal: a lower move of the band ends in an empty slot", lower_[k].p);
-      mv.to = id[mv.to];
-    }
-    nodes[id[k]] = lower_[k];
-    moves[id[k]] = std::move(lower_moves_[k]);
+  for (std::size_t k = 0; k < lower_.size(); ++k)
+    if (has_node[k]) nodes[id[k]] = lower_[k];
+  // The pending moves by node (a stable counting sort).
+  move_begin_.assign(count + 1, 0);
+  for (auto& [from, mv] : pending_moves_) {
+    if (!has_node[from])
+      throw MeshingError("internal: a lower move of the band leaves an empty slot", lower_[from].p);
+    if (!has_node[mv.to])
+      throw MeshingError("internal: a lower move of the band ends in an empty slot", lower_[from].p);
+    from = id[from];
+    mv.to = id[mv.to];
+    ++move_begin_[from + 1];
   }
+  for (std::uint32_t k = 0; k < count; ++k) move_begin_[k + 1] += move_begin_[k];
+  lower_moves_.resize(pending_moves_.size());
+  {
+    std::vector<std::uint32_t> next(move_begin_.begin(), move_begin_.end() - 1);
+    for (const auto& [from, mv] : pending_moves_) lower_moves_[next[from]++] = mv;
+  }
+  pending_moves_.clear();
   vertex_node_.assign(stair_.size(), 0);
   for (std::size_t i = 0; i < stair_.size(); ++i) vertex_node_[i] = id[kSlots * i];
   lower_ = std::move(nodes);
-  lower_moves_ = std::move(moves);
 }
 
 void RingBand::build_windows() {
@@ -1232,7 +1247,7 @@ void RingBand::lay_out_rows() {
   for (std::size_t k = 0; k < nodes; ++k) {
     max_row_ = std::max(max_row_, row_size(k));
     dense += row_size(k);
-    for (const LowerMove& mv : lower_moves_[k]) {
+    for (const LowerMove& mv : moves_from(k)) {
       if (mv.to <= k) throw MeshingError("internal: a lower move of the band goes backwards", lower_[k].p);
       max_jump_ = std::max<std::size_t>(max_jump_, mv.to - k);
     }
@@ -1404,8 +1419,8 @@ void RingBand::add_square_step(std::size_t i, std::size_t l, const SquareStep& s
     first.notch_end = static_cast<std::int32_t>(end - 1);
     first.fill = static_cast<std::int32_t>(fills_.size());
     fills_.push_back(std::move(tri));
-    lower_moves_[k].push_back(first);
-    lower_moves_[to].push_back(side_move(static_cast<std::uint32_t>(kSlots * end)));
+    add_move(k, first);
+    add_move(to, side_move(static_cast<std::uint32_t>(kSlots * end)));
   };
   add_fan(chain(true, true), O, k + static_cast<std::uint32_t>(st.lead_in > 0 ? kLeadStepSlot : kStepSlot));
   const std::vector<Point> off = square_step_off_centres(st);
@@ -1564,9 +1579,9 @@ void RingBand::add_pocket(std::size_t i, const std::vector<double>& P, std::vect
       }
       if (a == 1) {
         first.to = to;
-        lower_moves_[k].push_back(first);
+        add_move(k, first);
       } else {
-        lower_moves_[prev].push_back(side_move(to));
+        add_move(prev, side_move(to));
       }
       prev = to;
     }
@@ -1847,8 +1862,9 @@ std::size_t RingBand::sweep(Labels& labels, float bar) const {
                     Back{-1, static_cast<std::uint16_t>(y - x)});
       }
       if (k == last) continue;
-      for (std::size_t mi = 0; mi < lower_moves_[k].size(); ++mi) {
-        const LowerMove& mv = lower_moves_[k][mi];
+      const std::span<const LowerMove> moves = moves_from(k);
+      for (std::size_t mi = 0; mi < moves.size(); ++mi) {
+        const LowerMove& mv = moves[mi];
         if (x < lo_[mv.to] || x > hi_[mv.to]) continue;
         const auto to = static_cast<std::size_t>(state(mv.to, x));
         if (!labels.may_gain(from, to, mv.extra)) continue;
@@ -1953,7 +1969,7 @@ std::optional<BandResult> RingBand::reconstruct(std::int64_t x0, Point& uncertif
       if (nm < x) used_x.push_back(nm);
       used_x.push_back(px);
     } else {
-      const LowerMove& mv = lower_moves_[pk][from.second];
+      const LowerMove& mv = moves_from(pk)[from.second];
       lower_step(static_cast<std::uint32_t>(pk), mv, x, &r.triangles);
       // The staircase vertices a fill leaves on the band boundary: those it
       // uses (a square step may pass over optional ones).
