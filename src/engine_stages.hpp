@@ -93,6 +93,24 @@ class EngineStages {
 // / 650,941 / 25 (kept); 0.75 with 1 x 1 57.6 / 843,749 / 24; 0.6 with 3 x 3
 // 80.6 / 834,451 / 17; without it 93.2 / 1,213,279. With 0.5 and 5 x 5
 // blocks as the only run, 10 of the 37 were refused.
+//
+// The classifier's vertex clearances (ClassifyOptions: 1.0 to 1.5 cell
+// sides at slanted vertices) look only at the vertices in a cell's feature
+// list, those within reach * g of the cell (a square grown by it), so with
+// this reach a vertex more than 0.75 cell sides off the cell along either
+// axis is not seen: in the coarse run the clearances act as at most that
+// (0.75 to 1.06 cell sides, by direction). Much of what
+// the coarse cells save comes from it. Measured in session 36 on the 37
+// CGAL-table files with the clearances held in full there (the parent's
+// list, and the clearance in the smaller of the cell's side and the side
+// of the vertex's leaf, as a larger cell beside a block of small ones
+// otherwise leaves a pocket of band): the coarse run kept on 5 files
+// instead of 28, median ratio 46.8 -> 75.8, triangles 490,561 -> 949,388.
+// On issue 3's disk the coarse run is refused either way: as it is, ring 0
+// has an angle of 21.6 degrees where a vertex sits 1.1 cells from an
+// interior cell (within the 1.25 it would keep); with the clearances held,
+// ring 0 has no non-obtuse band past a staircase corner beside band cells
+// twice the size of the interior ones.
 constexpr double kCoarseReach = 0.75;
 constexpr int kCoarseVertexBlock = 1;
 // ... and before that run one with no block (vertex_block 0: the vertex's

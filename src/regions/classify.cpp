@@ -379,6 +379,9 @@ bool Classifier::raw_interior(std::uint32_t c) {
     if (in) {
       const Point lo = qt_.lower_left(k);
       const Point hi{lo.x + g, lo.y + g};
+      // The vertices of c's feature list only: with a reach below the
+      // clearance (the coarse cells, engine_stages.hpp kCoarseReach) a
+      // vertex beyond the reach is not kept away from.
       for (std::uint32_t v : ft_.vertices_near(c)) {
         if (vertex_clearance_[v] < 0) continue;  // a convex corner of axis-parallel edges
         const Point& p = b.vertices[v];

@@ -114,14 +114,21 @@ struct RingBandOptions {
   // fewest parts of add_ring_points' range only, k0 to k0 + 2 (k0 =
   // max(2, ceil(theta / 90))), not up to ceil(theta / 40): no fifths of a
   // vertex between 160 and 180 degrees, no sixths above 200. On issue 3's
-  // disk the outer ring's 4,000 vertices of 179.9 degrees then have 35
-  // ring points each in the lean tier, not 41, and its band takes about
+  // disk the outer ring's 4,000 vertices of 179.9 degrees then have 29
+  // ring points on average in the lean tier, not 41 (its upper chain
+  // 217,284 points instead of 263,820), and its band takes about
   // 0.5 s instead of 0.65 (the same smallest angle, 26.57 degrees). On
   // the 37 CGAL-table files every file meshes in the same run of the
   // ladder (490,561 -> 490,444 triangles). Dropping the quarters too, or
   // the ring points at the staircase vertices' distances, made runs of
   // the ladder fail there (lakes.msh, nazca_monkey.dat: 1.9 times the
-  // triangles or the long crawl). Off only to measure it.
+  // triangles or the long crawl). On the long run of 10,003 generated
+  // domains it costs some coarse runs: 8,311 -> 8,250 mesh with the
+  // coarse cells (42 near-collinear runs, 16 spirals), the others with
+  // the default ones, none refused. Trying the fewest divisions first and
+  // every division after (a scratch build) kept 580 coarse meshes of a
+  // fresh 700 against 578, but took 17 % more of the 37 files' CLI time
+  // (the second lean solve where both fail). Off only to measure it.
   bool lean_fewest_divisions = true;
   // Dense fans last: where the full program's best band has an angle
   // below this many degrees (G3's c, detail::kMinAngleGuarantee), or it has

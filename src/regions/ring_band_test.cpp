@@ -431,6 +431,31 @@ TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
   expect_nice_mesh(d);
 }
 
+// The same circle with the lean tier's fewest divisions (the default,
+// RingBandOptions::lean_fewest_divisions) and with every division: at its
+// vertices of 179.1 degrees the fewest leave out the fifths of the angle,
+// and both lean sets give a band above the first bar, different bands
+// (the option is live on this ring); FineCircleTakesTheLeanTier checks
+// the default's whole mesh.
+TEST(RingBandLeanFans, FewestDivisionsStillTakeTheLeanTierOnTheFineCircle) {
+  std::vector<Point> ring;
+  for (int i = 0; i < 400; ++i)
+    ring.push_back(
+        {100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
+  const Domain d = Domain::from_rings({ring});
+  RingBandOptions every;
+  every.lean_fewest_divisions = false;
+  const std::vector<BandResult> fewest = bands_and_wedges(d, RingBandOptions{});
+  const std::vector<BandResult> all = bands_and_wedges(d, every);
+  ASSERT_EQ(fewest.size(), 1u);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_TRUE(fewest[0].lean_fans);
+  EXPECT_TRUE(all[0].lean_fans);
+  EXPECT_GT(smallest_band_angle(d, RingBandOptions{}), 25.0);
+  EXPECT_GT(smallest_band_angle(d, every), 25.0);
+  EXPECT_NE(fewest[0].triangles, all[0].triangles);
+}
+
 // Spiral 1248 of the long run (no transform): on the lean ring points its
 // outer ring has no band above 25 degrees (the lean set alone gave 19.8),
 // so the full program runs there and gives the band it gives without the
