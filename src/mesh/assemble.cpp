@@ -251,11 +251,10 @@ Mesh assemble_mesh(const ValidDomain& domain, const quadtree::FeatureTree& tree,
     }
     const CellKey k = cells[c].key;
     const std::uint32_t l = k.level;
-    const std::uint32_t corner[4] = {leaf_corner(c, 0), leaf_corner(c, 1), leaf_corner(c, 2),
-                                     leaf_corner(c, 3)};
     // The cell's template (regions/interior_cell.hpp) on its corners and
     // the midpoints of the sides that have one.
-    std::uint32_t point[9] = {corner[0], corner[1], corner[2], corner[3], 0, 0, 0, 0, 0};
+    std::uint32_t point[9] = {
+        leaf_corner(c, 0), leaf_corner(c, 1), leaf_corner(c, 2), leaf_corner(c, 3), 0, 0, 0, 0, 0};
     if (interior_fans && mids[c] != 0) point[regions::kCentre] = vi.get_other(qt.centre(k));  // inside c
     for (int s = 0; s < 4; ++s) {
       if ((mids[c] & (1u << s)) == 0) continue;

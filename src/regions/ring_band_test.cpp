@@ -410,17 +410,21 @@ TEST(RingBandBars, EarlyBarKeepsTheBands) {
   EXPECT_GT(below, 0) << "no band below the early bar: the test lost its case";
 }
 
-// A fine circle (a 400-gon of radius 100: vertices of 179.1 degrees, edges
-// of 1.6) takes the lean tier (ring_band.cpp, run): the outer ring's band
-// comes from the lean ring points, every angle of it above the first bar
-// of 25 degrees, and the whole mesh passes. With the tier off the band is
-// the full program's.
-TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
+// A 400-gon of radius 100: vertices of 179.1 degrees, edges of 1.6.
+Domain fine_circle() {
   std::vector<Point> ring;
   for (int i = 0; i < 400; ++i)
     ring.push_back(
         {100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
-  const Domain d = Domain::from_rings({ring});
+  return Domain::from_rings({ring});
+}
+
+// A fine circle (fine_circle) takes the lean tier (ring_band.cpp, run):
+// the outer ring's band comes from the lean ring points, every angle of it
+// above the first bar of 25 degrees, and the whole mesh passes. With the tier off the band is
+// the full program's.
+TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
+  const Domain d = fine_circle();
   const std::vector<BandResult> lean = bands_and_wedges(d, RingBandOptions{});
   ASSERT_EQ(lean.size(), 1u);
   EXPECT_TRUE(lean[0].lean_fans);
@@ -438,11 +442,7 @@ TEST(RingBandLeanFans, FineCircleTakesTheLeanTier) {
 // (the option is live on this ring); FineCircleTakesTheLeanTier checks
 // the default's whole mesh.
 TEST(RingBandLeanFans, FewestDivisionsStillTakeTheLeanTierOnTheFineCircle) {
-  std::vector<Point> ring;
-  for (int i = 0; i < 400; ++i)
-    ring.push_back(
-        {100 * std::cos(2 * std::numbers::pi * i / 400), 100 * std::sin(2 * std::numbers::pi * i / 400)});
-  const Domain d = Domain::from_rings({ring});
+  const Domain d = fine_circle();
   RingBandOptions every;
   every.lean_fewest_divisions = false;
   const std::vector<BandResult> fewest = bands_and_wedges(d, RingBandOptions{});
