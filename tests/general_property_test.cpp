@@ -511,6 +511,11 @@ TEST(GeneralPropertySuite, RegressionDomainsMesh) {
   // degrees beside a 95-degree corner).
   cases.insert(cases.end(),
                {{Family::star_holes, 17013}, {Family::star_holes, 17635}, {Family::spiral, 1923}});
+  // Comb 27391 of the set of seeds 27000-28428 (offset by 1e6) needs the
+  // farther moves of certify_ring_points (ring_band.cpp; before, an edge
+  // point of 90.00015 degrees that no double within 4 ulps mended, and the
+  // domain was refused).
+  cases.push_back({Family::comb, 27391});
   const auto tally = run_cases(cases, true, 20);
   const Tally sum = sum_of(tally);
   EXPECT_EQ(sum.meshed, cases.size()) << table(tally);

@@ -2069,20 +2069,58 @@ bool RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
       return geometry::within_distance_of_segment(q, a, b, 3 * geometry::largest_ulp(a, b));
     };
     const std::vector<std::uint32_t> tris = triangles_at[key_of(p)];
-    for (const auto& [i, j] : offsets) {
-      const Point q{geometry::ulps_away(p.x, i), geometry::ulps_away(p.y, j)};
-      if (triangles_at.count(key_of(q)) || !stays_on_edge(q)) continue;
-      bool ok = true;
+    auto fits = [&](const Point& q) {  // q keeps every triangle at p nice
+      if (triangles_at.count(key_of(q)) || !stays_on_edge(q)) return false;
       for (std::uint32_t t : tris) {
         std::array<Point, 3> moved = r.triangles[t];
         for (Point& c : moved)
           if (c == p) c = q;
-        if (!nice(moved)) {
-          ok = false;
-          break;
-        }
+        if (!nice(moved)) return false;
       }
-      if (!ok) continue;
+      return true;
+    };
+    std::optional<Point> to;
+    for (const auto& [i, j] : offsets) {
+      const Point q{geometry::ulps_away(p.x, i), geometry::ulps_away(p.y, j)};
+      if (fits(q)) {
+        to = q;
+        break;
+      }
+    }
+    // Farther: where the point's edge crosses the circle of a right angle
+    // at it at a shallow slant, every double within kReach ulps that stays
+    // on the edge can lie on the obtuse side (comb 27391 of the property
+    // runs, offset by 1e6: an edge point 90.00015 degrees at cells of
+    // 2.4e-4, ulps of 1.2e-10). So along the edge (a fan's ring point, free
+    // to move: in eight directions), 6 to 1,024 ulps away, nearest first,
+    // each place with the doubles next to it: at most 1,024 ulps (1.2e-7 at
+    // coordinates of 1e6, half a thousandth of that comb's cells), and like
+    // the near moves only to where every triangle at the point stays
+    // counter-clockwise and nice.
+    if (!to) {
+      const double ulp = geometry::largest_ulp(p, p);
+      std::vector<Point> dirs;
+      if (edge != kFree) {
+        const Point& a = b_.vertices[b_.edges[edge].a];
+        const Point& b = b_.vertices[b_.edges[edge].b];
+        const double len = dist(a, b);
+        dirs = {{(b.x - a.x) / len, (b.y - a.y) / len}, {(a.x - b.x) / len, (a.y - b.y) / len}};
+      } else {
+        for (int d = 0; d < 8; ++d) dirs.push_back({std::cos(d * kPi / 4), std::sin(d * kPi / 4)});
+      }
+      for (double steps = 6; steps <= 1024 && !to; steps *= 1.5)
+        for (const Point& d : dirs) {
+          const Point c{p.x + steps * ulp * d.x, p.y + steps * ulp * d.y};
+          for (int i = -1; i <= 1 && !to; ++i)
+            for (int j = -1; j <= 1 && !to; ++j) {
+              const Point q{geometry::ulps_away(c.x, i), geometry::ulps_away(c.y, j)};
+              if (fits(q)) to = q;
+            }
+          if (to) break;
+        }
+    }
+    if (to) {
+      const Point q = *to;
       for (std::uint32_t t : tris)
         for (Point& c : r.triangles[t])
           if (c == p) c = q;
