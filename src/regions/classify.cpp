@@ -291,6 +291,7 @@ class Classifier {
   std::set<std::uint32_t> coarse_leaves_, tooth_leaves_, vertex_coarse_leaves_;
   std::vector<std::uint32_t> dirty_;
   std::vector<std::uint32_t> nb_, around_;
+  std::vector<std::uint8_t> beside_other_;  // per cell: an interior leaf beside one that is not (stair_edges)
   // The centre of the cell split last (reported if the rounds run out).
   Point last_split_{};
 };
@@ -467,9 +468,29 @@ void Classifier::classify_leaves() {
 
 void Classifier::stair_edges(std::vector<StairEdge>& out) {
   out.clear();
+  // Only an interior leaf beside one that is not has staircase edges. Most
+  // leaves are interior (784,644 of 948,316 on issue 3's disk at the
+  // benchmark's 1e6 point), so those beside the others are found from the
+  // others' side (the side neighbours of a balanced tree's leaves are
+  // symmetric), and only they are walked, in leaf order as before: the
+  // same edges in the same order, a fifth of the neighbour lookups.
+  beside_other_.assign(qt_.cells().size(), 0);
+  for (std::uint32_t c : leaves_) {
+    if (interior_[c]) continue;
+    for (int s = 0; s < 4; ++s) {
+      qt_.side_neighbours(c, s, nb_);
+      for (std::uint32_t n : nb_) beside_other_[n] |= interior_[n];
+    }
+  }
   for (std::uint32_t c : leaves_) {
     if (!interior_[c]) continue;
     const CellKey& k = qt_.cells()[c].key;
+    if (!beside_other_[c]) {
+      const std::uint64_t n = std::uint64_t{1} << k.level;
+      if (k.i == 0 || k.j == 0 || k.i + 1 == n || k.j + 1 == n)
+        throw MeshingError("internal: interior cell on the root boundary", qt_.centre(k));
+      continue;
+    }
     for (int s = 0; s < 4; ++s) {
       qt_.side_neighbours(c, s, nb_);
       const Point a = qt_.corner(k, s), b = qt_.corner(k, (s + 1) % 4), m = qt_.side_midpoint(k, s);
