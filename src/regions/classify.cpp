@@ -473,7 +473,7 @@ void Classifier::stair_edges(std::vector<StairEdge>& out) {
   // benchmark's 1e6 point), so those beside the others are found from the
   // others' side (the side neighbours of a balanced tree's leaves are
   // symmetric), and only they are walked, in leaf order as before: the
-  // same edges in the same order, a fifth of the neighbour lookups.
+  // same edges in the same order, under a quarter of the neighbour lookups.
   beside_other_.assign(qt_.cells().size(), 0);
   for (std::uint32_t c : leaves_) {
     if (interior_[c]) continue;
