@@ -2058,6 +2058,10 @@ bool RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
   std::stable_sort(offsets.begin(), offsets.end(), [](const auto& a, const auto& b) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
+  // A place of the farther moves and the doubles next to it.
+  std::vector<std::pair<int, int>> around;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) around.push_back({i, j});
   auto try_move = [&](const Point p) {  // a copy: the triangles' own corners change below
     const auto e = edge_of.find(key_of(p));
     if (e == edge_of.end()) return false;
@@ -2079,14 +2083,16 @@ bool RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
       }
       return true;
     };
-    std::optional<Point> to;
-    for (const auto& [i, j] : offsets) {
-      const Point q{geometry::ulps_away(p.x, i), geometry::ulps_away(p.y, j)};
-      if (fits(q)) {
-        to = q;
-        break;
+    // The first of the doubles at the ulp offsets `near` from c (in order) that fits.
+    auto first_fit = [&](const Point& c,
+                         const std::vector<std::pair<int, int>>& near) -> std::optional<Point> {
+      for (const auto& [i, j] : near) {
+        const Point q{geometry::ulps_away(c.x, i), geometry::ulps_away(c.y, j)};
+        if (fits(q)) return q;
       }
-    }
+      return std::nullopt;
+    };
+    std::optional<Point> to = first_fit(p, offsets);
     // Farther: where the point's edge crosses the circle of a right angle
     // at it at a shallow slant, every double within kReach ulps that stays
     // on the edge can lie on the obtuse side (comb 27391 of the property
@@ -2109,15 +2115,8 @@ bool RingBand::certify_ring_points(BandResult& r, std::vector<std::pair<Point, P
         for (int d = 0; d < 8; ++d) dirs.push_back({std::cos(d * kPi / 4), std::sin(d * kPi / 4)});
       }
       for (double steps = 6; steps <= 1024 && !to; steps *= 1.5)
-        for (const Point& d : dirs) {
-          const Point c{p.x + steps * ulp * d.x, p.y + steps * ulp * d.y};
-          for (int i = -1; i <= 1 && !to; ++i)
-            for (int j = -1; j <= 1 && !to; ++j) {
-              const Point q{geometry::ulps_away(c.x, i), geometry::ulps_away(c.y, j)};
-              if (fits(q)) to = q;
-            }
-          if (to) break;
-        }
+        for (std::size_t d = 0; d < dirs.size() && !to; ++d)
+          to = first_fit({p.x + steps * ulp * dirs[d].x, p.y + steps * ulp * dirs[d].y}, around);
     }
     if (to) {
       const Point q = *to;
